@@ -14,8 +14,11 @@ option(TIERLINT_BUILD_BENCH "Build the Google Benchmark stages" OFF)
 option(TIERLINT_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(TIERLINT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
+# UBSan's vptr check needs the typeinfo of every polymorphic class it sees, and
+# the Debian glslang libraries are built without RTTI: it is left out.
 if(TIERLINT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(TIERLINT_FUZZ)
@@ -24,8 +27,8 @@ if(TIERLINT_FUZZ)
   endif()
   # Coverage for libFuzzer plus ASan and UBSan on all of tierlint's code; the
   # Debian glslang/SPIRV-Tools libraries are not instrumented.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -3,11 +3,14 @@
 // `tierlint lint --format json` run does.
 #pragma once
 
+#include <cstdint>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "analyses/shader_analysis.h"
+#include "core/hash.h"
 #include "cost/cost_engine.h"
 #include "driver/config.h"
 #include "driver/inputs.h"
@@ -49,6 +52,19 @@ inline void Initialize() {
   options.timeout_seconds = 20;
   auto pool = CompilerPool::Create(options);
   if (pool) Pool() = pool.value().release();  // lives as long as the process
+}
+
+// An input that crashed or hung the isolated compiler is no bug in tierlint
+// (the run goes on), but worth knowing: with TIERLINT_FUZZ_CONTAINED_DIR set
+// it is saved there as <status>-<hash>, for triage and for a report upstream.
+inline void RecordContained(const AnalyzedInput& input, const uint8_t* data, size_t size) {
+  if (input.status != InputStatus::kCrashed && input.status != InputStatus::kTimeout) return;
+  const char* dir = std::getenv("TIERLINT_FUZZ_CONTAINED_DIR");
+  if (!dir || !*dir) return;
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  std::ofstream(std::string(dir) + "/" + InputStatusName(input.status) + "-" + HashHex(bytes),
+                std::ios::binary)
+      << bytes;
 }
 
 inline void ExerciseAnalysis(ShaderAnalysis& analysis, const AnalyzedInput& input) {

@@ -37,6 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.isolation = fuzz::Pool();
   AnalyzedInput input =
       AnalyzeSource(path, text, stage, hlsl ? SourceKind::kHlsl : SourceKind::kGlsl, options);
+  fuzz::RecordContained(input, data, size);
   for (const Diagnostic& d : input.diagnostics) (void)FormatDiagnostic(d);
   if (input.analysis) fuzz::ExerciseAnalysis(*input.analysis, input);
   return 0;

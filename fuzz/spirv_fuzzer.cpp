@@ -36,6 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     options.isolation = fuzz::Pool();
     for (Stage stage : {Stage::kFragment, Stage::kVertex}) {
       AnalyzedInput input = AnalyzeSource("fuzz.spv", bytes, stage, SourceKind::kSpirv, options);
+      fuzz::RecordContained(input, data, size);
       if (!input.analysis) break;  // rejected: the same for every stage
       fuzz::ExerciseAnalysis(*input.analysis, input);
     }

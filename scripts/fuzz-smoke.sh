@@ -3,7 +3,9 @@
 # and runs each for a fixed number of inputs over its seed corpus: shaders/,
 # ../shared/corpus/ (sources, and SPIR-V compiled from them), gpu_models/, and
 # the regression inputs in tests/data/fuzz-regressions/. Exits non-zero when a
-# target crashes; the input is kept in build-fuzz/crashes/<target>/.
+# target crashes; the input is kept in build-fuzz/crashes/<target>/. Inputs that
+# crash or hang glslang / SPIRV-Tools inside an isolated worker are no failure
+# (the product contains them); they are kept in build-fuzz/contained/<target>/.
 #
 #   FUZZ_RUNS=N       inputs per target after the seeds (default 2000)
 #   FUZZ_SECONDS=S    run each target for S seconds instead (a campaign)
@@ -47,8 +49,9 @@ for f in "${sources[@]}"; do
     case "$stage" in frag | vert | comp) ;; *) continue ;; esac
     # Vulkan GLSL first, then OpenGL GLSL (ES 3.10 and desktop); ES < 3.10 gives no SPIR-V.
     out="$seeds/spirv/$i-$(basename "$f").spv"
-    glslangValidator -V -S "$stage" -o "$out" "$f" >/dev/null 2>&1 ||
-      glslangValidator -G -S "$stage" --auto-map-locations --auto-map-bindings -o "$out" "$f" \
+    # (In subshells: glslangValidator crashes on some of the malformed inputs.)
+    (glslangValidator -V -S "$stage" -o "$out" "$f") >/dev/null 2>&1 ||
+      (glslangValidator -G -S "$stage" --auto-map-locations --auto-map-bindings -o "$out" "$f") \
         >/dev/null 2>&1 || rm -f "$out"
   fi
 done
@@ -68,7 +71,8 @@ for target in $targets; do
   kind=${corpus_of[$target]}
   corpus="$build/corpus/$target"
   crashes="$build/crashes/$target"
-  mkdir -p "$corpus" "$crashes"
+  contained="$build/contained/$target"  # crashed or hung glslang / SPIRV-Tools in a worker
+  mkdir -p "$corpus" "$crashes" "$contained"
   limit=(-runs="$runs")
   [[ -n "$seconds" ]] && limit=(-max_total_time="$seconds")
   dict=()
@@ -76,14 +80,16 @@ for target in $targets; do
   log="$build/$target.log"
   echo "== $target: ${limit[*]}"
   set +e
-  "$build/fuzz/$target" "${limit[@]}" "${dict[@]}" -timeout=60 -rss_limit_mb=6144 \
+  TIERLINT_FUZZ_CONTAINED_DIR="$contained" "$build/fuzz/$target" "${limit[@]}" "${dict[@]}" -timeout=60 -rss_limit_mb=6144 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" \
     "$corpus" "$seeds/$kind" "$root/tests/data/fuzz-regressions/$kind" >"$log" 2>&1
   rc=$?
   set -e
   runs_done=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
   found=$(find "$crashes" -type f | wc -l)
-  summary+=("$target: exit $rc, $runs_done executions, $found crash/timeout/oom inputs in $crashes")
+  held=$(find "$contained" -type f | wc -l)
+  summary+=("$target: exit $rc, $runs_done executions, $found crash/timeout/oom inputs in $crashes;"
+    " $held inputs crashed or hung the isolated compiler (contained) in $contained")
   if [[ $rc -ne 0 ]]; then
     status=1
     grep -E -A30 '==ERROR|runtime error|Sanitizer|deadly signal|Timeout|out-of-memory' "$log" | head -60

@@ -1,7 +1,10 @@
 #include "calibration/runner.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -472,6 +475,13 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
   report.gpu_name = model->name;
   report.holdout = options.holdout.empty() ? "none" : options.holdout;
   report.skipped_rows = reference->skipped;
+  const std::vector<std::string> keys = FitParameterKeys();
+  for (const std::string& key : options.fit_only)
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      std::string known;
+      for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
+      return Error{"--fit-params: unknown number '" + key + "' (known: " + known + ")"};
+    }
 
   // Targets: as asked, else the model's defaults, else (malioc) the core named like the model.
   std::vector<DefaultTarget> targets;
@@ -558,6 +568,8 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
       report.notes.push_back(row.shader + ": " + StageName(row.stage) +
                              " shaders are not calibrated (only fragment and vertex stages)");
 
+  std::map<std::string, size_t> missing_cycles;
+  std::map<std::string, std::string> first_missing;
   for (const ReferenceRow& row : rows) {
     if (row.stage != Stage::kFragment && row.stage != Stage::kVertex) continue;
     const ReferenceProfile& profile = profiles[Lower(row.target)];
@@ -601,10 +613,23 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
       s.dependent_fetches = counts.tex_dependent;
       s.cube_fetches = counts.tex_cube;
     }
-    if (!std::isfinite(s.ref_cycles) && s.error.empty())
-      report.notes.push_back(row.file + ":" + std::to_string(row.line) + ": no '" + profile.cycles +
-                             "' value; the row is left out of the cycles");
+    if (!std::isfinite(s.ref_cycles) && s.error.empty()) {
+      ++missing_cycles[s.target];
+      if (!first_missing.count(s.target))
+        first_missing[s.target] = row.file + ":" + std::to_string(row.line);
+    }
     report.shaders.push_back(s);
+  }
+  for (const auto& [target, count] : missing_cycles) {
+    const ReferenceProfile& profile = profiles[Lower(target)];
+    size_t rows_of_target = 0;
+    for (const ShaderResult& s : report.shaders) rows_of_target += s.target == target;
+    if (count == rows_of_target)
+      return Error{first_missing[target] + ": error: no row of target '" + target +
+                   "' has a positive '" + profile.cycles + "' value to compare cycles with"};
+    report.notes.push_back(std::to_string(count) + " rows of " + target + " have no positive '" +
+                           profile.cycles + "' value (first: " + first_missing[target] +
+                           "); they are left out of the cycles");
   }
 
   // The fit, one stage at a time, on the training shaders only.
@@ -641,6 +666,7 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
       fo.units = profile->units;
       fo.only = options.fit_only;
       fo.relaxed = profile->relaxed;
+      fo.min_exercising = options.min_shaders;
       if (spilled)
         report.notes.push_back(
             "fit, " + std::string(StageName(stage)) + " stage: " + std::to_string(spilled) +

@@ -30,6 +30,7 @@ struct CalibrateOptions {
   // default: the model has no spill cost, so fitting rates to spilled code
   // would fold spill instructions into the ALU rates.
   bool fit_spilling = false;
+  size_t min_shaders = 5;  // --min-shaders: training shaders a number must move to be fitted
   // --relaxed: "auto" (the target's profile says whether its compiler runs
   // mediump as highp), "fp32" (compare as if it did) or "model" (as the model says).
   std::string relaxed = "auto";

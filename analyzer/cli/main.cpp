@@ -690,6 +690,8 @@ int main(int argc, char** argv) {
       ->add_option("--relaxed", calibrate.options.relaxed,
                    "Relaxed precision: auto (per target), fp32 (as highp) or model")
       ->check(CLI::IsMember({"auto", "fp32", "model"}));
+  calibrate_cmd->add_option("--min-shaders", calibrate.options.min_shaders,
+                            "Training shaders a number must move to be fitted (default 5)");
   calibrate_cmd->add_flag("--fit-spilling", calibrate.options.fit_spilling,
                           "Keep shaders the compiler spilled in the cycle fit");
   calibrate_cmd->add_flag("-q,--quiet", calibrate.quiet, "No progress bar");

@@ -8,6 +8,14 @@ namespace {
 
 constexpr uint32_t kHeaderWords = 5;
 
+// SPIR-V's enums are unscoped with enumerators up to 0x7fffffff, so a word
+// above that is outside their range and casting it is undefined behaviour; an
+// unvalidated module can hold one anywhere. Such words become the enum's Max.
+template <typename Enum>
+Enum ToEnum(uint32_t word) {
+  return static_cast<Enum>(word <= 0x7fffffffu ? word : 0x7fffffffu);
+}
+
 // A literal string packed in words; stops at the buffer's end if there is no NUL.
 std::string ReadLiteralString(const uint32_t* words, size_t count, size_t* consumed) {
   std::string out;
@@ -194,7 +202,7 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
         continue;
       case spv::OpSource:
         if (operand_count >= 2) {
-          module.source_language = static_cast<spv::SourceLanguage>(operand_words[0]);
+          module.source_language = ToEnum<spv::SourceLanguage>(operand_words[0]);
           module.source_version = operand_words[1];
         }
         continue;
@@ -205,7 +213,7 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
       case spv::OpEntryPoint: {
         if (operand_count < 3) return Error{"malformed SPIR-V: truncated OpEntryPoint"};
         EntryPoint entry;
-        entry.model = static_cast<spv::ExecutionModel>(operand_words[0]);
+        entry.model = ToEnum<spv::ExecutionModel>(operand_words[0]);
         entry.function = operand_words[1];
         size_t consumed = 0;
         entry.name = ReadLiteralString(operand_words + 2, operand_count - 2, &consumed);
@@ -216,11 +224,11 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
       }
       case spv::OpDecorate:
         if (operand_count >= 2) {
-          const auto decoration = static_cast<spv::Decoration>(operand_words[1]);
+          const auto decoration = ToEnum<spv::Decoration>(operand_words[1]);
           if (decoration == spv::DecorationRelaxedPrecision)
             module.relaxed_precision.insert(operand_words[0]);
           if (decoration == spv::DecorationBuiltIn && operand_count >= 3)
-            module.builtins[operand_words[0]] = static_cast<spv::BuiltIn>(operand_words[2]);
+            module.builtins[operand_words[0]] = ToEnum<spv::BuiltIn>(operand_words[2]);
         }
         continue;
       case spv::OpLine:
@@ -277,7 +285,7 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
       case spv::OpTypePointer: {
         if (!need(2)) return Error{"malformed SPIR-V: truncated OpTypePointer"};
         Type t{TypeKind::kPointer};
-        t.storage = static_cast<spv::StorageClass>(rest[0]);
+        t.storage = ToEnum<spv::StorageClass>(rest[0]);
         t.element = rest[1];
         module.types[result] = t;
         continue;
@@ -286,7 +294,7 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
         if (!need(7)) return Error{"malformed SPIR-V: truncated OpTypeImage"};
         Type t{TypeKind::kImage};
         t.element = rest[0];
-        t.dim = static_cast<spv::Dim>(rest[1]);
+        t.dim = ToEnum<spv::Dim>(rest[1]);
         t.depth = rest[2] == 1;
         t.arrayed = rest[3] != 0;
         t.multisampled = rest[4] != 0;
@@ -350,7 +358,7 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
 
     if (opcode == spv::OpVariable && !current_block) {
       if (!need(1)) return Error{"malformed SPIR-V: truncated OpVariable"};
-      module.variables[result] = static_cast<spv::StorageClass>(rest[0]);
+      module.variables[result] = ToEnum<spv::StorageClass>(rest[0]);
       continue;
     }
     if (opcode == spv::OpFunction) {
@@ -392,7 +400,7 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
       instruction.operands.assign(rest + 2, rest + rest_count);
     }
     if (opcode == spv::OpVariable && !instruction.operands.empty())
-      module.variables[result] = static_cast<spv::StorageClass>(instruction.operands[0]);
+      module.variables[result] = ToEnum<spv::StorageClass>(instruction.operands[0]);
 
     switch (opcode) {
       case spv::OpSelectionMerge:

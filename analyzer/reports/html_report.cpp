@@ -483,6 +483,12 @@ Json HtmlData(const Json& report, const HtmlOptions& options) {
       const Json& loops = Child(profile, "loops");
       in["loops"] = IntAt(loops, "count");
       in["unknown_trip_loops"] = IntAt(loops, "unknown_trip_count");
+      Json lanes = Json::object();
+      const Json& report_lanes = Child(profile, "lanes");
+      if (report_lanes.is_object())
+        for (const auto& [key, value] : report_lanes.items())
+          if (value.is_number()) lanes[key] = value;
+      in["lanes"] = lanes;
     }
     if (input.contains("gpus")) {
       Json scores = Json::array();

@@ -435,6 +435,12 @@ function renderShaderBody() {
     append(head, el('div', null, 'All emitted code (every branch; what the heat map shows): ALU ' + fmt(T.alu, 2) +
       ' (simple ' + fmt(T.alu_simple, 2) + ', complex ' + fmt(T.alu_complex, 2) + '), TEX ' + fmt(T.tex, 2) +
       ', varyings ' + fmt(T.varying, 2) + ' cycles.'));
+    var ln = inp.lanes;
+    if (ln && ln.computed) append(head, el('div', null, 'Vector lanes: ' + ln.used + ' of ' + ln.computed +
+      ' computed components used' + (ln.vec4_utilisation !== undefined ? ', vec4 utilisation ' + Math.round(ln.vec4_utilisation * 100) + '%' : '') +
+      (ln.packable_pairs ? ', ' + plural(ln.packable_pairs, 'packable pair') : '') + '.'));
+    if (inp.hazards && inp.hazards.length) append(head, el('div', null, plural(inp.hazards.length, 'FP16 hazard') +
+      ' (marked 16 in the gutter).'));
   } else if (scores) {
     append(head, el('div', null, M[m].id + ' did not score this input.'));
   }
@@ -522,7 +528,8 @@ function heatTables(k) {
           gut.appendChild(el('span', {class: 'mk ' + it.finding.severity + (on ? '' : ' off'),
             title: it.finding.severity + ': ' + it.finding.message}, it.finding.severity.charAt(0).toUpperCase()));
         } else {
-          gut.appendChild(el('span', {class: 'mk hz', title: 'FP16 hazard: ' + hazardText(it.hazard)}, '16'));
+          gut.appendChild(el('span', {class: 'mk hz' + (hazardOn(it.hazard) ? '' : ' off'),
+            title: 'FP16 hazard: ' + hazardText(it.hazard)}, '16'));
         }
       });
       if (isPeak) gut.appendChild(el('span', {class: 'mk reg', title: 'register peak on this model'}, 'R'));
@@ -557,9 +564,25 @@ function heatTables(k) {
   wrap.addEventListener('mouseleave', hideTip);
   return wrap;
 }
+var HAZARD_TEXT = {
+  'constant-underflow': 'a constant below the smallest normal FP16 value (6.1e-5): subnormal, or 0 where subnormals flush',
+  'constant-overflow': 'a constant beyond 65504: infinite at FP16',
+  'divisor-underflow': 'a divisor (or rsq / log operand) that can be 0 at FP16',
+  'overflow': 'a value that can exceed 65504 at FP16 and become infinite',
+  'cancellation': 'c + x with x close to \u2212c: the FP16 rounding error of x becomes the result'
+};
+function hazardOn(h) { return !h.models || !h.models.length || h.models.indexOf(M[S.model].id) >= 0; }
 function hazardText(h) {
-  var s = h.message || ((h.kind || 'hazard') + (h.op ? ' in ' + h.op : ''));
-  if (h.range) s += ' (range ' + (Array.isArray(h.range) ? '[' + h.range.join(', ') + ']' : h.range) + ')';
+  var s = h.message || HAZARD_TEXT[h.kind] || h.kind || 'hazard';
+  if (h.op) s += ' (' + h.op + ')';
+  if (Array.isArray(h.range)) {
+    // JSON has no infinities: a missing bound is unbounded.
+    s += '; at FP16 the value is in [' + (h.range[0] === null ? '\u2212inf' : h.range[0]) + ', ' +
+         (h.range[1] === null ? '+inf' : h.range[1]) + ']';
+  } else if (h.range) {
+    s += '; range ' + h.range;
+  }
+  if (h.occurrences > 1) s += ' (' + h.occurrences + ' instances)';
   return s;
 }
 function annotationRow(items) {
@@ -572,7 +595,9 @@ function annotationRow(items) {
         on ? '' : ' (not on ' + M[S.model].id + ')'));
       if (f.notes && f.notes.length) td.appendChild(el('ul', null, f.notes.map(function (n) { return el('li', null, n); })));
     } else {
-      td.appendChild(el('div', {class: 'msg'}, el('b', null, 'FP16 hazard: '), hazardText(it.hazard)));
+      var hon = hazardOn(it.hazard);
+      td.appendChild(el('div', {class: 'msg' + (hon ? '' : ' off')}, el('b', null, 'FP16 ' + (it.hazard.kind || 'hazard') + ': '),
+        hazardText(it.hazard), hon ? '' : ' (not at FP16 on ' + M[S.model].id + ')'));
     }
   });
   return el('tr', {class: 'ann'}, td);
