@@ -1,5 +1,6 @@
 // cube-lod-unsupported: an explicit-LOD cube map read (texCUBElod) on a GPU that
 // has none: ES 2.0 without GL_EXT_shader_texture_lod.
+#include "cost/support.h"
 #include "rules/rules.h"
 
 namespace tierlint {
@@ -24,16 +25,13 @@ Rule CubeLodUnsupportedRule() {
       "On ES 2.0 tiers: lerp two fixed mips (two cube maps), or the seed's 3-way lerp with the "
       "most blurred level as 2nd-order SH constants (the cube_lod alternatives in shaders/).";
   rule.info.models_affected = "ES 2.0 models without GL_EXT_shader_texture_lod (Mali-400 MP, ...).";
+  rule.info.sees_unsupported_models = true;
   rule.check = [](RuleContext& ctx) {
     if (ctx.analysis().stage() != Stage::kFragment) return;
     for (const TextureFetch& fetch : ctx.analysis().op_counts().fetches()) {
       if (!fetch.cube_lod) continue;
       for (const GpuModel* m : ctx.models()) {
-        const CubeLodSupport support = m->fragment.texture.cube_lod;
-        const bool missing = support == CubeLodSupport::kUnavailable ||
-                             (support == CubeLodSupport::kExtension &&
-                              !m->HasExtension("GL_EXT_shader_texture_lod"));
-        if (!missing) continue;
+        if (HasCubeLod(*m)) continue;
         ctx.Report(ctx.Locate(fetch.line, "Lod"),
                    "explicit-LOD cube map read is not available on this GPU", m,
                    "OpenGL ES " + m->gles + " without GL_EXT_shader_texture_lod",

@@ -4,17 +4,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "cost/support.h"
 #include "rules/rules.h"
 
 namespace tierlint {
-namespace {
-
-// The OpenGL ES version a GLSL ES version needs: 300 -> 3.0, 310 -> 3.1.
-double GlesFor(int essl_version) {
-  return essl_version >= 300 ? essl_version / 100 + (essl_version % 100) / 100.0 : 2.0;
-}
-
-}  // namespace
 
 Rule EsslVersionUnsupportedRule() {
   Rule rule;
@@ -45,12 +38,11 @@ Rule EsslVersionUnsupportedRule() {
   rule.info.models_affected =
       "Models whose api.gles is older than the shader needs: for ES 3.00, every \"2.0\" model "
       "(Adreno 2xx, Mali-400 MP, SGX535/54x/554, Tegra 2/3/4 in the shipped data).";
+  rule.info.sees_unsupported_models = true;
   rule.check = [](RuleContext& ctx) {
     const LanguageInfo& language = ctx.input().language;
-    // Vulkan GLSL ES targets Vulkan, not an OpenGL ES context; the model data
-    // records no Vulkan support to judge it against.
-    if (!language.es || language.vulkan || language.version < 300) return;
-    const double needed = GlesFor(language.version);
+    const double needed = GlesNeeded(language);
+    if (needed == 0) return;
     int column = 1;
     static const std::regex kVersion(R"(#\s*version\b)");
     const int line = FindSourceLine(ctx.input().source, kVersion, &column);

@@ -20,7 +20,10 @@ Rule Fp16CancellationRule() {
       "whose FP16 range comes within 1e-3 * |c| of -c, in code that runs at FP16 on the model: the "
       "FP16 rounding error of t (2^-11 relative) becomes the whole result. Exact inputs (texture "
       "samples, uniforms, varyings, constants) are not rounded, so 1.0 - texture(t, uv).a is not "
-      "reported.";
+      "reported. By default only when the result reaches a divisor, an inversesqrt, a log or a "
+      "pow base (through any arithmetic): there a few ulps of a small quantity become a large "
+      "error or +inf, while a cancelled blend weight (`lod - 4.0`) only loses precision in a "
+      "value that stays small; `only_feeding_divisor: 0` reports every cancellation.";
   rule.info.why =
       "The seed's slide \"Important GPU characteristics for PBR\": \"PBS is more prone to "
       "artifacts @ low precision\". In GGX, 1 - (N.H)^2 near the highlight centre is computed from "
@@ -31,13 +34,23 @@ Rule Fp16CancellationRule() {
       "Compute the small quantity directly: 1 - (N.H)^2 = |cross(N, H)|^2 (Filament's D_GGX for "
       "mediump; shaders/fp16/ggx_clamped_mediump.frag), or evaluate the term at highp.";
   rule.info.models_affected = kFp16ModelsAffected;
+  rule.info.options = {{"only_feeding_divisor", 1,
+                        "1: report a cancellation only when its result reaches a divisor, "
+                        "inversesqrt, log or pow base; 0: report every one"}};
   rule.check = [](RuleContext& ctx) {
-    CheckFp16Hazards(ctx, HazardKind::kCancellation, [](const Fp16Hazard& h) {
-      const std::string c = FormatConstant(std::fabs(h.constant));
-      return (h.constant > 0 ? c + " - x with x close to " + c
-                             : "x - " + c + " with x close to " + c) +
-             " cancels at fp16: the rounding error of x becomes the result";
-    });
+    const bool only_feeding_divisor = ctx.option("only_feeding_divisor") != 0;
+    CheckFp16Hazards(
+        ctx, HazardKind::kCancellation,
+        [](const Fp16Hazard& h) {
+          const std::string c = FormatConstant(std::fabs(h.constant));
+          return (h.constant > 0 ? c + " - x with x close to " + c
+                                 : "x - " + c + " with x close to " + c) +
+                 " cancels at fp16: the rounding error of x becomes the result" +
+                 (h.feeds_divisor ? ", and it reaches a divisor" : "");
+        },
+        [only_feeding_divisor](const Fp16Hazard& h) {
+          return !only_feeding_divisor || h.feeds_divisor;
+        });
   };
   return rule;
 }

@@ -144,10 +144,11 @@ const char* RegisterUnit(const StageModel& stage) {
 }
 
 void CheckFp16Hazards(RuleContext& ctx, HazardKind kind,
-                      const std::function<std::string(const Fp16Hazard&)>& message) {
+                      const std::function<std::string(const Fp16Hazard&)>& message,
+                      const std::function<bool(const Fp16Hazard&)>& wanted) {
   const Stage stage = ctx.analysis().stage();
   for (const Fp16Hazard& hazard : ctx.analysis().fp16_hazards().hazards()) {
-    if (hazard.kind != kind) continue;
+    if (hazard.kind != kind || (wanted && !wanted(hazard))) continue;
     const SourceLocation where = hazard.line > 0
                                      ? LocateInFile(ctx, hazard.file, static_cast<int>(hazard.line),
                                                     static_cast<int>(hazard.column))
@@ -173,6 +174,28 @@ void CheckFp16Hazards(RuleContext& ctx, HazardKind kind,
                       {"precision_mode", PrecisionModeName(mode)},
                       {"occurrences", hazard.occurrences}});
     }
+  }
+}
+
+void CheckRegisterExcess(RuleContext& ctx, bool can_spill, const std::string& message) {
+  for (const GpuScore& score : ctx.scores()) {
+    if (!score.spills) continue;
+    const GpuModel& m = *score.model;
+    const StageModel* stage_model = StageModelFor(m, ctx.analysis().stage());
+    if (!stage_model || (stage_model->registers.spill != "none") != can_spill) continue;
+    const StageModel& stage = *stage_model;
+    std::string elsewhere;
+    const SourceLocation where = LocateInInput(ctx, score.register_peak_line, &elsewhere);
+    ctx.Report(where, message, &m,
+               FormatNumber(score.registers) + " " + RegisterUnit(stage) + " live at the peak" +
+                   (elsewhere.empty() ? "" : " (" + elsewhere + ")") + ", the file holds " +
+                   FormatNumber(score.register_file) + " per thread (" +
+                   FormatNumber(score.registers - score.register_file) +
+                   " over; spill: " + stage.registers.spill + ")",
+               Json{{"registers", Number(score.registers)},
+                    {"register_file", Number(score.register_file)},
+                    {"excess", Number(score.registers - score.register_file)},
+                    {"spill", stage.registers.spill}});
   }
 }
 

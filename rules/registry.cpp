@@ -8,26 +8,13 @@ namespace tierlint {
 
 const std::vector<Rule>& AllRules() {
   static const auto* rules = new std::vector<Rule>{
-      AluTexImbalanceRule(),
-      ComplexOpPressureRule(),
-      CubeLodExpensiveRule(),
-      CubeLodUnsupportedRule(),
-      DependentTextureReadRule(),
-      EsslVersionUnsupportedRule(),
-      Fp16CancellationRule(),
-      Fp16ConstantOverflowRule(),
-      Fp16ConstantUnderflowRule(),
-      Fp16DivisorUnderflowRule(),
-      Fp16IntermediateOverflowRule(),
-      HighpOnFp16OnlyPipeRule(),
-      PerPixelLodRule(),
-      PerVertexCandidateRule(),
-      PowGammaConversionRule(),
-      RegisterPressureRule(),
-      RegisterSpillRule(),
-      TierBudgetExceededRule(),
-      UnusedSuppressionRule(),
-      VectorLaneUnderuseRule(),
+      AluTexImbalanceRule(),      ComplexOpPressureRule(),        CubeLodExpensiveRule(),
+      CubeLodUnsupportedRule(),   DependentTextureReadRule(),     EsslVersionUnsupportedRule(),
+      Fp16CancellationRule(),     Fp16ConstantOverflowRule(),     Fp16ConstantUnderflowRule(),
+      Fp16DivisorUnderflowRule(), Fp16IntermediateOverflowRule(), HighpOnFp16OnlyPipeRule(),
+      PerPixelLodRule(),          PerVertexCandidateRule(),       PowGammaConversionRule(),
+      RegisterFileOverflowRule(), RegisterPressureRule(),         RegisterSpillRule(),
+      TierBudgetExceededRule(),   UnusedSuppressionRule(),        VectorLaneUnderuseRule(),
       VectorLanesWastedRule(),
   };
   return *rules;

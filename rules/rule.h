@@ -36,6 +36,10 @@ struct RuleInfo {
   std::string instead;  // what to write instead
   std::string models_affected;
   std::vector<RuleOption> options;
+  // Rules that report why a GPU cannot run the shader see every model; the
+  // others only the models that can run it (a cost on a GPU that cannot
+  // compile the shader is noise next to that error).
+  bool sees_unsupported_models = false;
 };
 
 // One finding on one model; the lint driver merges the same finding on

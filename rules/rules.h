@@ -73,8 +73,14 @@ inline constexpr const char* kFp16ModelsAffected =
     "exponent range than FP16, so FP16's limits (65504, smallest normal 6.1e-05) do not apply "
     "there, though its precision is below FP32.";
 
+// `wanted`, when given, keeps only some hazards of the kind.
 void CheckFp16Hazards(RuleContext& ctx, HazardKind kind,
-                      const std::function<std::string(const Fp16Hazard&)>& message);
+                      const std::function<std::string(const Fp16Hazard&)>& message,
+                      const std::function<bool(const Fp16Hazard&)>& wanted = nullptr);
+
+// The register-spill / register-file-overflow check: reports each score whose
+// peak exceeds the register file, on models that can (or cannot) spill.
+void CheckRegisterExcess(RuleContext& ctx, bool can_spill, const std::string& message);
 
 Rule AluTexImbalanceRule();
 Rule ComplexOpPressureRule();
@@ -91,6 +97,7 @@ Rule HighpOnFp16OnlyPipeRule();
 Rule PerPixelLodRule();
 Rule PerVertexCandidateRule();
 Rule PowGammaConversionRule();
+Rule RegisterFileOverflowRule();
 Rule RegisterPressureRule();
 Rule RegisterSpillRule();
 Rule TierBudgetExceededRule();

@@ -427,6 +427,9 @@ bool Fp16Hazards::FeedsDivisor(ir::Id id, int depth) const {
     if ((op == spv::OpFDiv || op == spv::OpFMod || op == spv::OpFRem) && index == 1) return true;
     bool through = false;
     switch (op) {
+      // An absolute error survives additions: 1 - NoH^2 + a^2 still carries it.
+      case spv::OpFAdd:
+      case spv::OpFSub:
       case spv::OpFMul:
       case spv::OpVectorTimesScalar:
       case spv::OpFNegate:
@@ -456,7 +459,7 @@ bool Fp16Hazards::FeedsDivisor(ir::Id id, int depth) const {
             break;
           }
           case GLSLstd450Fma:
-            through = index < 2;
+            through = true;
             break;
           case GLSLstd450Sqrt:
           case GLSLstd450FAbs:

@@ -80,7 +80,8 @@ struct Fp16Hazard {
   std::string op;          // the operation involved: "fdiv", "inversesqrt", "fmul", ...
   double constant = 0;     // constant-*: c; cancellation: the constant c
   // cancellation: the result reaches a divisor, rsq, log or pow base through
-  // products and moves, where its error is magnified (GGX's a2 / (pi d d)).
+  // sums, products and moves, where its error is magnified (GGX's a2 / (pi d d),
+  // Filament's roughness / (1 - NoH^2 + a^2)).
   bool feeds_divisor = false;
   uint32_t occurrences = 1;  // instances merged into this one (same kind and line)
   double score = 0;          // how bad, for the dedupe (larger = worse)

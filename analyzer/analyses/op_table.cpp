@@ -14,10 +14,20 @@ constexpr ComplexOp kNone = ComplexOp::kCount;
 OpCostEntry Free(const char* name) { return {name, OpCategory::kFree}; }
 OpCostEntry Category(const char* name, OpCategory category) { return {name, category}; }
 
-// n simple ops, one vector instruction per 4 components.
-OpCostEntry PerComponent(const char* name, float simple = 1, float vector = 1) {
+// `simple` scalar ops per component; a vec4 pipe issues each of them for four
+// components at once: one vector instruction per simple op per 4 components
+// (a vector instruction never does more than four components' work).
+OpCostEntry PerComponent(const char* name, float simple = 1) {
   OpCostEntry e{name, OpCategory::kArithmetic};
   e.simple_per_n = simple;
+  e.vector_per_chunk = simple;
+  return e;
+}
+
+// A row whose vector instructions are given explicitly: at least the simple
+// ops per component, more where a step works on fewer than four components.
+OpCostEntry PerComponent(const char* name, float simple, float vector) {
+  OpCostEntry e = PerComponent(name, simple);
   e.vector_per_chunk = vector;
   return e;
 }
@@ -146,13 +156,13 @@ const std::unordered_map<uint32_t, OpCostEntry>& CoreTable() {
       // Derivatives run on the ALU (quad swizzles plus a subtract).
       {spv::OpDPdx, PerComponent("ddx")},
       {spv::OpDPdy, PerComponent("ddy")},
-      {spv::OpFwidth, PerComponent("fwidth", 3, 2)},
+      {spv::OpFwidth, PerComponent("fwidth", 3)},
       {spv::OpDPdxFine, PerComponent("ddx")},
       {spv::OpDPdyFine, PerComponent("ddy")},
-      {spv::OpFwidthFine, PerComponent("fwidth", 3, 2)},
+      {spv::OpFwidthFine, PerComponent("fwidth", 3)},
       {spv::OpDPdxCoarse, PerComponent("ddx")},
       {spv::OpDPdyCoarse, PerComponent("ddy")},
-      {spv::OpFwidthCoarse, PerComponent("fwidth", 3, 2)},
+      {spv::OpFwidthCoarse, PerComponent("fwidth", 3)},
       // Texture.
       {spv::OpImageSampleImplicitLod, Category("sample", OpCategory::kTexture)},
       {spv::OpImageSampleExplicitLod, Category("sample_lod", OpCategory::kTexture)},
@@ -231,10 +241,10 @@ const std::unordered_map<uint32_t, OpCostEntry>& Std450Table() {
       {GLSLstd450Tan, WithComplex(PerComponent("tan", 2), R::kSinCos, 2, 0, R::kRcp, 1)},
       // Inverse trigonometry: polynomial approximations (about 8 simple ops) plus one
       // reciprocal or square root, as Mesa's nir_lower lowers them.
-      {GLSLstd450Asin, WithComplex(PerComponent("asin", 8, 2), R::kSqrt, 1)},
-      {GLSLstd450Acos, WithComplex(PerComponent("acos", 8, 2), R::kSqrt, 1)},
-      {GLSLstd450Atan, WithComplex(PerComponent("atan", 8, 2), R::kRcp, 1)},
-      {GLSLstd450Atan2, WithComplex(PerComponent("atan2", 10, 3), R::kRcp, 1)},
+      {GLSLstd450Asin, WithComplex(PerComponent("asin", 8), R::kSqrt, 1)},
+      {GLSLstd450Acos, WithComplex(PerComponent("acos", 8), R::kSqrt, 1)},
+      {GLSLstd450Atan, WithComplex(PerComponent("atan", 8), R::kRcp, 1)},
+      {GLSLstd450Atan2, WithComplex(PerComponent("atan2", 10), R::kRcp, 1)},
       {GLSLstd450Sinh, WithComplex(PerComponent("sinh", 3), R::kExp, 2)},
       {GLSLstd450Cosh, WithComplex(PerComponent("cosh", 3), R::kExp, 2)},
       {GLSLstd450Tanh, WithComplex(PerComponent("tanh", 4), R::kExp, 2, 0, R::kRcp, 1)},
@@ -250,8 +260,8 @@ const std::unordered_map<uint32_t, OpCostEntry>& Std450Table() {
       {GLSLstd450Log2, WithComplex(PerComponent("log2", 0, 0), R::kLog, 1)},
       {GLSLstd450Sqrt, WithComplex(PerComponent("sqrt", 0, 0), R::kSqrt, 1)},
       {GLSLstd450InverseSqrt, WithComplex(PerComponent("inversesqrt", 0, 0), R::kRsq, 1)},
-      {GLSLstd450Determinant, WithComplex(OnOperand(PerComponent("determinant", 3, 1)), kNone, 0)},
-      {GLSLstd450MatrixInverse, WithComplex(PerComponent("inverse", 6, 2), R::kRcp, 0, 1)},
+      {GLSLstd450Determinant, WithComplex(OnOperand(PerComponent("determinant", 3)), kNone, 0)},
+      {GLSLstd450MatrixInverse, WithComplex(PerComponent("inverse", 6), R::kRcp, 0, 1)},
       {GLSLstd450Modf, PerComponent("modf", 2)},
       {GLSLstd450ModfStruct, PerComponent("modf", 2)},
       {GLSLstd450FMin, PerComponent("min")},
@@ -271,7 +281,7 @@ const std::unordered_map<uint32_t, OpCostEntry>& Std450Table() {
       {GLSLstd450IMix, PerComponent("mix", 2, 2)},
       {GLSLstd450Step, PerComponent("step")},
       // smoothstep: t = saturate((x - e0) * rcp(e1 - e0)); t * t * (3 - 2t).
-      {GLSLstd450SmoothStep, WithComplex(PerComponent("smoothstep", 5, 4), R::kRcp, 1)},
+      {GLSLstd450SmoothStep, WithComplex(PerComponent("smoothstep", 5), R::kRcp, 1)},
       {GLSLstd450Fma, PerComponent("fma")},
       {GLSLstd450Frexp, PerComponent("frexp", 2)},
       {GLSLstd450FrexpStruct, PerComponent("frexp", 2)},
@@ -391,7 +401,9 @@ AluWork ExpandWork(const OpCostEntry& entry, uint32_t n) {
   const double count = n == 0 ? 1 : n;
   work.simple = entry.simple_per_n * count + entry.simple_fixed;
   work.vector = entry.vector_per_chunk * std::ceil(count / 4.0);
-  if (entry.simple_fixed > 0 && entry.vector_per_chunk > 0) work.vector += 1;  // the scalar tail op
+  // The fixed tail (a scalar factor such as refract's k) is scalar work: one
+  // instruction per op, also on a vec4 pipe.
+  if (entry.vector_per_chunk > 0) work.vector += entry.simple_fixed;
   if (entry.complex_a != ComplexOp::kCount)
     work.complex[static_cast<size_t>(entry.complex_a)] +=
         entry.complex_a_per_n * count + entry.complex_a_fixed;

@@ -51,6 +51,9 @@ struct GpuScore {
   bool spills = false;
   ir::SourceLine register_peak_line;
   BudgetCheck budget;
+  // Why the GPU cannot run the shader at all (cost/support.h), "" when it can;
+  // set by the driver, which knows the input's language.
+  std::string unsupported;
 };
 
 // Cycles of one block on one model (for paths and per-line heat maps).

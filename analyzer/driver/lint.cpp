@@ -74,6 +74,13 @@ std::vector<Finding> RunRules(ShaderAnalysis& analysis, const AnalyzedInput& inp
                               const std::vector<GpuScore>& scores, const LintConfig& config) {
   std::vector<Finding> findings;
   static const std::map<std::string, double> kNoOptions;
+  std::vector<const GpuModel*> runnable_models;
+  std::vector<GpuScore> runnable_scores;
+  for (size_t i = 0; i < models.size(); ++i) {
+    if (i < scores.size() && !scores[i].unsupported.empty()) continue;
+    runnable_models.push_back(models[i]);
+    if (i < scores.size()) runnable_scores.push_back(scores[i]);
+  }
   for (const Rule& rule : AllRules()) {
     if (!rule.check) continue;
     auto setting = config.rules.find(rule.info.id);
@@ -81,7 +88,9 @@ std::vector<Finding> RunRules(ShaderAnalysis& analysis, const AnalyzedInput& inp
     const Severity severity = setting != config.rules.end() && setting->second.severity
                                   ? *setting->second.severity
                                   : rule.info.default_severity;
-    RuleContext context(analysis, input, models, scores,
+    const bool all = rule.info.sees_unsupported_models;
+    RuleContext context(analysis, input, all ? models : runnable_models,
+                        all ? scores : runnable_scores,
                         setting != config.rules.end() ? setting->second.options : kNoOptions,
                         severity, rule.info.id);
     rule.check(context);
@@ -157,9 +166,10 @@ void FindingSet::ApplySuppressions(std::vector<Suppression>& suppressions) {
   }
 }
 
-std::string FindingFingerprint(const std::string& rule, const std::string& file, int line) {
+std::string FindingFingerprint(const std::string& rule, const std::string& file, int line,
+                               const std::string& message) {
   const std::vector<std::string> lines = FileLines(file);
-  std::string context = rule + "\n" + file + "\n";
+  std::string context = rule + "\n" + file + "\n" + message + "\n";
   for (int l = line - 1; l <= line + 1; ++l) {
     if (l < 1 || l > static_cast<int>(lines.size())) continue;
     std::string text = lines[l - 1];
@@ -251,6 +261,10 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
     return x.message < y.message;
   });
   Json out = Json::array();
+  // Identical code in two places (a loop body copied into two functions) gives
+  // two findings with the same context; the later ones get their occurrence
+  // number in the hash, like SARIF's primaryLocationLineHash "hash:N".
+  std::map<std::string, int> fingerprint_uses;
   for (const Merged* m : order) {
     const Finding& f = m->first;
     std::vector<std::string> models = m->models, variants = m->variants, inputs = m->inputs;
@@ -309,7 +323,11 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
         if (m->data.count(model)) data[model] = m->data.at(model);
     }
     j["data"] = data;
-    j["fingerprint"] = FindingFingerprint(f.rule, f.location.file, f.location.line);
+    std::string fingerprint =
+        FindingFingerprint(f.rule, f.location.file, f.location.line, f.message);
+    if (const int earlier = fingerprint_uses[fingerprint]++; earlier > 0)
+      fingerprint = HashHex(fingerprint + ":" + std::to_string(earlier + 1));
+    j["fingerprint"] = fingerprint;
     out.push_back(j);
   }
   return out;

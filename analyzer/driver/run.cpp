@@ -12,6 +12,7 @@
 
 #include "core/hash.h"
 #include "cost/cost_engine.h"
+#include "cost/support.h"
 #include "driver/cache.h"
 #include "driver/lint.h"
 #include "driver/variants.h"
@@ -285,6 +286,7 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
           if (o.overdraw) budget.overdraw = {*o.overdraw, config.path, "estimated", "user budget"};
         }
         GpuScore score = ScoreOnModel(*input.analysis, m, budget);
+        score.unsupported = UnsupportedReason(m, input.language, *input.analysis);
         Json s = ScoreToJson(score, input.file);
         if (!baseline_scores.empty() && baseline_scores[i].stage == score.stage)
           s["percent_of_baseline"] = Number(PercentOfBaseline(score, baseline_scores[i]));

@@ -52,6 +52,7 @@ Json ScoreToJson(const GpuScore& score, const std::string& main_file) {
   } else {
     j["budget"] = nullptr;
   }
+  j["unsupported"] = score.unsupported.empty() ? Json(nullptr) : Json(score.unsupported);
   (void)main_file;
   return j;
 }

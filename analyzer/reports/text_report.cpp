@@ -65,12 +65,14 @@ std::string RenderMatrix(const Json& report) {
     const Json& longest = g.at("cycles").at("longest");
     std::string cell = Fixed(longest.at("total").get<double>(), 1) +
                        BoundLetter(longest.at("bound").get<std::string>());
+    if (g.contains("unsupported") && !g.at("unsupported").is_null()) return cell + "x";
     if (!g.at("budget").is_null() && !g.at("budget").at("pass").get<bool>()) cell += "!";
     return cell;
   });
   out +=
       "\nlongest-path cycles per fragment (per vertex for .vert) on one core; A = ALU-bound,\n"
-      "T = texture-bound, V = varying-bound; ! = over the tier budget\n";
+      "T = texture-bound, V = varying-bound; ! = over the tier budget; x = the GPU cannot run\n"
+      "the shader (gpus[].unsupported says why)\n";
   return out;
 }
 
@@ -95,10 +97,17 @@ std::string RenderBaselineTable(const Json& report) {
 }
 
 std::string RenderModels(const Json& models) {
-  std::string out = Pad("id", 14) + Pad("name", 28) + Pad("vendor", 13) + Pad("tier", 6) +
-                    Pad("ES", 5) + Pad("ALU", 13) + "fragment precision\n";
+  // Columns as wide as their longest value (model names run to 40 characters).
+  size_t id_width = 4, name_width = 6;
+  for (const Json& m : models) {
+    id_width = std::max(id_width, m.at("id").get<std::string>().size() + 2);
+    name_width = std::max(name_width, m.at("name").get<std::string>().size() + 2);
+  }
+  std::string out = Pad("id", id_width) + Pad("name", name_width) + Pad("vendor", 13) +
+                    Pad("tier", 6) + Pad("ES", 5) + Pad("ALU", 13) + "fragment precision\n";
   for (const Json& m : models)
-    out += Pad(m.at("id").get<std::string>(), 14) + Pad(m.at("name").get<std::string>(), 28) +
+    out += Pad(m.at("id").get<std::string>(), id_width) +
+           Pad(m.at("name").get<std::string>(), name_width) +
            Pad(m.at("vendor").get<std::string>(), 13) + Pad(m.at("tier").get<std::string>(), 6) +
            Pad(m.at("gles").get<std::string>(), 5) + Pad(m.at("alu").get<std::string>(), 13) +
            m.at("fragment_precision").get<std::string>() + "\n";

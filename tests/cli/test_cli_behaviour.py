@@ -55,9 +55,30 @@ check(all(f"{m}.json" in files for m in ids), "report writes a file per model")
 check(not any(f.endswith(".tmp") for f in files), "no temporary files left")
 
 # lint exit policy: errors fail by default, --fail-on never passes.
-rc, out_text, _ = run("lint", "shaders/brdf/proposed.frag", "--tier", "mid")
+rc, out_text, _ = run("lint", "shaders/brdf/old_school_blinn_phong.frag", "--tier", "mid")
 check(rc == 1, f"an error-level finding exits 1 (got {rc})")
 check("[tier-budget-exceeded]" in out_text, "findings print with their rule id")
+
+# A GPU that cannot run the shader (ES 3.00 on the ES 2.0 mid tier) gets the
+# incompatibility and nothing else: its cost findings would be noise; its
+# scores stay, marked with the reason.
+rc, es3_on_es2, _ = run_json("lint", "shaders/brdf/proposed.frag", "--tier", "mid", "--format", "json")
+check(rc == 1, f"an ES 3.00 shader on ES 2.0 GPUs exits 1 (got {rc})")
+es2 = {"mali-400-mp", "sgx-54x", "tegra-3"}
+judged = {"essl-version-unsupported", "cube-lod-unsupported"}
+for f in es3_on_es2["findings"]:
+    on_es2 = es2 & set(f["models"])
+    check(not on_es2 or f["rule"] in judged,
+          f"{f['rule']} at line {f['line']} is not reported on {sorted(on_es2)}, which cannot run the shader")
+check(any(f["rule"] == "essl-version-unsupported" for f in es3_on_es2["findings"]),
+      "essl-version-unsupported reports the ES 2.0 GPUs")
+for entry in es3_on_es2["inputs"]:
+    for g in entry.get("gpus", []):
+        if g["id"] in es2:
+            check(g["unsupported"] == "needs OpenGL ES 3.0; the GPU has 2.0",
+                  f"{g['id']}'s score says why it cannot run the shader (got {g['unsupported']!r})")
+        else:
+            check(g["unsupported"] is None, f"{g['id']} runs the shader")
 rc, _, _ = run("shaders/brdf/proposed.frag", "--tier", "mid", "--fail-on", "never")
 check(rc == 0, "lint is the default command and --fail-on never exits 0")
 

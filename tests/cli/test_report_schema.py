@@ -37,6 +37,17 @@ for e in errors[:10]:
     print("schema:", list(e.path), e.message[:200])
 check(not errors, "lint JSON matches the report schema")
 check(len(linted.get("findings", [])) > 0, "the bundled shaders have findings")
+# Baselines and SARIF consumers key findings by fingerprint: two different
+# findings must never share one (the corpus has many more shapes than shaders/).
+fingerprint_sets = [("shaders/", linted)]
+corpus = os.path.join(SHARED, "corpus")
+if os.path.isdir(corpus):
+    _, corpus_linted, _ = run_json("lint", corpus, "--format", "json", "--fail-on", "never", "-q")
+    fingerprint_sets.append(("../shared/corpus", corpus_linted))
+for name, lint_report in fingerprint_sets:
+    prints = [f["fingerprint"] for f in lint_report["findings"]]
+    dupes = sorted({p for p in prints if prints.count(p) > 1})
+    check(not dupes, f"fingerprints are unique on {name} ({len(prints)} findings; shared: {dupes[:3]})")
 
 sarif_schema = os.path.join(SHARED, "schemas", "sarif-schema-2.1.0.json")
 if os.path.exists(sarif_schema):

@@ -93,8 +93,7 @@ TEST_F(HtmlReportTest, HasEveryShaderModelAndFinding) {
   const Json& findings = report()["findings"];
   ASSERT_GT(findings.size(), 0u);
   ASSERT_EQ(data()["findings"].size(), findings.size());
-  // In the report's order (fingerprints are not unique: alu-tex-imbalance can
-  // flag one line as fetch-bound on some models and math-bound on others).
+  // In the report's order.
   for (size_t i = 0; i < findings.size(); ++i) {
     const Json& f = findings[i];
     const Json& shown = data()["findings"][i];

@@ -1,4 +1,5 @@
 // Op counting on tiny shaders whose counts can be worked out by hand.
+#include "analyses/op_table.h"
 #include "test_util.h"
 
 namespace tierlint {
@@ -11,6 +12,21 @@ using testing::ComplexCount;
 std::string Frag(const std::string& declarations, const std::string& body) {
   return "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\n" + declarations +
          "\nlayout(location=0) out vec4 o;\nvoid main() {\n" + body + "\n}\n";
+}
+
+// A vector instruction does at most four components' work, so no row of the op
+// table may give fewer vector instructions than its scalar work needs: lane
+// usage and vec4-pipe cycles read both.
+TEST(OpTable, NoRowDoesMoreThanFourLanesPerVectorInstruction) {
+  std::vector<const OpCostEntry*> rows;
+  for (uint32_t op = 0; op < 7000; ++op) rows.push_back(&LookupOp(static_cast<spv::Op>(op)));
+  for (uint32_t op = 0; op < 82; ++op) rows.push_back(&LookupGlslStd450(op));
+  for (const OpCostEntry* row : rows) {
+    for (uint32_t n : {1u, 2u, 3u, 4u, 9u, 16u}) {
+      const AluWork work = ExpandWork(*row, n);
+      EXPECT_LE(work.simple, 4 * work.vector + 1e-9) << row->name << " on " << n << " components";
+    }
+  }
 }
 
 TEST(OpCounts, PowIsOneLogAndOneExp) {
