@@ -17,6 +17,7 @@
 
 #include "frontend/isolated_compiler.h"
 #include "frontend/lifting.h"
+#include "frontend/loop_unrolling.h"
 
 namespace tierlint {
 namespace fs = std::filesystem;
@@ -309,6 +310,7 @@ bool Optimize(std::vector<uint32_t>* words, bool hlsl, const std::string& path,
     return false;
   }
   *words = std::move(optimized);
+  UnrollConstantTripLoops(words, EnvForVersion((*words)[1]));
   return true;
 }
 

@@ -111,6 +111,7 @@ struct Module {
   std::unordered_map<Id, spv::StorageClass> variables;  // global and function-local variables
   std::unordered_map<Id, std::string> names;
   std::unordered_map<Id, std::string> strings;  // OpString: source file names
+  std::vector<std::string> processed;           // OpModuleProcessed, in order
   std::unordered_set<Id> relaxed_precision;     // RelaxedPrecision-decorated ids
   std::unordered_map<Id, spv::BuiltIn> builtins;
   std::unordered_set<Id> glsl_std450_sets;

@@ -200,6 +200,11 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
           module.names[operand_words[0]] =
               ReadLiteralString(operand_words + 1, operand_count - 1, nullptr);
         continue;
+      case spv::OpModuleProcessed: {
+        size_t consumed = 0;
+        module.processed.push_back(ReadLiteralString(operand_words, operand_count, &consumed));
+        continue;
+      }
       case spv::OpSource:
         if (operand_count >= 2) {
           module.source_language = ToEnum<spv::SourceLanguage>(operand_words[0]);

@@ -1,5 +1,7 @@
 #include "reports/profile_json.h"
 
+#include "frontend/loop_unrolling.h"
+
 namespace tierlint {
 namespace {
 
@@ -55,7 +57,11 @@ Json ProfileToJson(ShaderAnalysis& analysis) {
   j["shortest"] = PathCountsToJson(profile.shortest);
   j["total"] = PathCountsToJson(profile.total);
   j["longest_exact"] = profile.longest_exact();
-  j["loops"] = {{"count", profile.loops}, {"unknown_trip_count", profile.unknown_trip_loops}};
+  // `count` is the loops left after the front end unrolled the short
+  // constant-trip ones (frontend/loop_unrolling.h), `unrolled` those.
+  j["loops"] = {{"count", profile.loops},
+                {"unknown_trip_count", profile.unknown_trip_loops},
+                {"unrolled", UnrolledLoopCount(analysis.module().processed)}};
   Json textures = Json::array();
   for (const TextureFetch& f : counts.fetches()) {
     Json t;

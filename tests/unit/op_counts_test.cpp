@@ -1,5 +1,6 @@
 // Op counting on tiny shaders whose counts can be worked out by hand.
 #include "analyses/op_table.h"
+#include "frontend/loop_unrolling.h"
 #include "test_util.h"
 
 namespace tierlint {
@@ -89,17 +90,41 @@ TEST(OpCounts, MatrixTimesVectorIsSixteenMads) {
   EXPECT_EQ(c.alu.Sum().vector, 4);
 }
 
-TEST(OpCounts, ConstantTripLoopIsMultipliedOut) {
+// Short constant-trip loops are unrolled and folded as driver compilers do: the
+// loop costs what the same code written out by hand costs (no counter, compare,
+// branch or int-to-float conversion per iteration).
+TEST(OpCounts, ShortConstantTripLoopIsUnrolledAndFolded) {
+  auto looped = AnalyzeOk(Frag("uniform sampler2D t;",
+                               "vec4 s = vec4(0.0);\n"
+                               "for (int i = 0; i < 4; ++i) s += texture(t, v.xy + float(i));\n"
+                               "o = s;"));
+  auto by_hand = AnalyzeOk(Frag("uniform sampler2D t;",
+                                "o = texture(t, v.xy) + texture(t, v.xy + 1.0) +\n"
+                                "    texture(t, v.xy + 2.0) + texture(t, v.xy + 3.0);"));
+  const Profile& p = looped.analysis->profile();
+  EXPECT_EQ(p.loops, 0u);
+  EXPECT_EQ(UnrolledLoopCount(looped.analysis->module().processed), 1);
+  EXPECT_EQ(p.longest.tex_total, 4);
+  EXPECT_EQ(p.total.tex_total, 4);  // emitted code: the fetch is written four times now
+  EXPECT_TRUE(p.longest_exact());
+  EXPECT_EQ(p.longest.alu.Sum().simple, by_hand.analysis->profile().longest.alu.Sum().simple);
+  EXPECT_EQ(p.longest.alu.Sum().vector, by_hand.analysis->profile().longest.alu.Sum().vector);
+}
+
+// Past the unroll limits (32 iterations) the loop stays, and its body counts
+// once per iteration on the paths.
+TEST(OpCounts, LongConstantTripLoopIsMultipliedOut) {
   auto input = AnalyzeOk(Frag("uniform sampler2D t;",
                               "vec4 s = vec4(0.0);\n"
-                              "for (int i = 0; i < 4; ++i) s += texture(t, v.xy + float(i));\n"
+                              "for (int i = 0; i < 64; ++i) s += texture(t, v.xy + float(i));\n"
                               "o = s;"));
   const Profile& p = input.analysis->profile();
   EXPECT_EQ(p.loops, 1u);
+  EXPECT_EQ(UnrolledLoopCount(input.analysis->module().processed), 0);
   EXPECT_EQ(p.unknown_trip_loops, 0u);
-  EXPECT_EQ(p.longest.tex_total, 4);
-  EXPECT_EQ(p.shortest.tex_total, 4);  // a loop that surely runs cannot be skipped
-  EXPECT_EQ(p.total.tex_total, 1);     // emitted code: the fetch is written once
+  EXPECT_EQ(p.longest.tex_total, 64);
+  EXPECT_EQ(p.shortest.tex_total, 64);  // a loop that surely runs cannot be skipped
+  EXPECT_EQ(p.total.tex_total, 1);      // emitted code: the fetch is written once
   EXPECT_TRUE(p.longest_exact());
 }
 
