@@ -79,11 +79,14 @@ std::string RenderMatrix(const Json& report) {
 std::string RenderBaselineTable(const Json& report) {
   std::string out = Table(report, "% of baseline", [](const Json& g) {
     if (!g.contains("percent_of_baseline")) return std::string("-");
+    const bool unsupported = g.contains("unsupported") && !g.at("unsupported").is_null();
     return Fixed(g.at("percent_of_baseline").get<double>(), 0) + "% " +
-           BoundLetter(g.at("bound").get<std::string>());
+           BoundLetter(g.at("bound").get<std::string>()) + (unsupported ? "x" : "");
   });
   out += "\nbaseline: " + report.value("baseline", std::string()) +
-         "; cost = estimated longest-path cycles; A/T/V = the bound unit\n";
+         "; cost = estimated longest-path cycles; A/T/V = the bound unit; x = the GPU cannot run\n"
+         "the shader as written (GLSL ES 3.00 on OpenGL ES 2.0, or an explicit-LOD cube read\n"
+         "without GL_EXT_shader_texture_lod): the cost of a port\n";
   out += "\nregisters (peak, model units) / threads in flight\n";
   out += Table(report, "registers", [](const Json& g) {
     std::string cell = Fixed(g.at("registers").at("peak").get<double>(), 0);
