@@ -36,9 +36,11 @@ Rule VectorLanesWastedRule() {
       "good for scalar pipeline first\"): scalar terms, one vector multiply at the end.";
   rule.info.models_affected =
       "Models whose stage ALU organisation is scalar or vliw_scalar and whose removes_dead_lanes "
-      "is false: Adreno 3xx/4xx and PowerVR G6x30/G6x50 fragment and vertex, the Mali-400 MP "
-      "vertex processor, in the shipped data. Tegra K1/X1 remove dead lanes; vec4 pipes pay for "
-      "the whole vector anyway (see vector-lane-underuse).";
+      "is false: PowerVR G6x30/G6x50 fragment and vertex and the Mali-400 MP vertex processor, "
+      "in the shipped data. Tegra K1/X1 and Adreno 3xx/4xx remove dead lanes (for Adreno measured: "
+      "Mesa's ir3 complex-op counts match only with dead components dropped, "
+      "docs/calibration.md); vec4 pipes pay for the whole vector anyway (see "
+      "vector-lane-underuse).";
   rule.info.options = {{"min_wasted_components", 1,
                         "report lines where at least this many computed components are unused"}};
   rule.check = [](RuleContext& ctx) {

@@ -1,5 +1,7 @@
 #include "analyses/op_counts.h"
 
+#include "analyses/lane_usage.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -111,8 +113,8 @@ AluByPrecision AluByPrecision::operator*(double factor) const {
 }
 
 OpCounts::OpCounts(const ir::Module& module, const ir::Function& function, const ControlFlow& cfg,
-                   bool fragment_stage)
-    : module_(module), function_(function), fragment_stage_(fragment_stage) {
+                   bool fragment_stage, const LaneUsage* lanes)
+    : module_(module), function_(function), fragment_stage_(fragment_stage), lanes_(lanes) {
   (void)cfg;
   blocks_.resize(function.blocks.size());
   for (uint32_t b = 0; b < function.blocks.size(); ++b) {
@@ -152,6 +154,28 @@ Precision OpCounts::PrecisionOf(const ir::Instruction& instruction) const {
 
 AluWork OpCounts::ArithmeticWork(const ir::Instruction& instruction,
                                  const OpCostEntry& entry) const {
+  const uint32_t result_n = module_.ComponentCount(instruction.type);
+  AluWork work = ComponentWork(instruction, entry, result_n);
+  const ir::Type* type = module_.type(instruction.type);
+  if (!lanes_ || !type || type->kind != ir::TypeKind::kVector || result_n > 64) return work;
+  // Only what is component-wise in the result shrinks with it: reductions
+  // (dot, length) have a scalar result, and matrix products refine by row.
+  if (entry.basis == OpCostEntry::Basis::kOperand) return work;
+  const uint64_t all = result_n == 64 ? ~0ull : (1ull << result_n) - 1;
+  const uint32_t used =
+      static_cast<uint32_t>(__builtin_popcountll(lanes_->DemandedMask(instruction.result) & all));
+  // 0 = unknown or unused (dead code that spirv-opt left): no claim either way.
+  if (used == 0 || used >= result_n) return work;
+  const AluWork live = ComponentWork(instruction, entry, used);
+  work.dead_simple = std::max(0.0, work.simple - live.simple);
+  work.dead_fused_simple = std::max(0.0, work.fused_simple - live.fused_simple);
+  for (size_t k = 0; k < kComplexOpCount; ++k)
+    work.dead_complex[k] = std::max(0.0, work.complex[k] - live.complex[k]);
+  return work;
+}
+
+AluWork OpCounts::ComponentWork(const ir::Instruction& instruction, const OpCostEntry& entry,
+                                uint32_t result_n) const {
   const auto& ops = instruction.operands;
   auto components_of = [&](ir::Id id) -> uint32_t {
     if (const ir::Instruction* d = module_.def(id)) return module_.ComponentCount(d->type);
@@ -159,7 +183,6 @@ AluWork OpCounts::ArithmeticWork(const ir::Instruction& instruction,
     auto var = module_.variables.find(id);
     return var == module_.variables.end() ? 1 : 1;
   };
-  const uint32_t result_n = module_.ComponentCount(instruction.type);
   AluWork work;
   switch (instruction.opcode) {
     case spv::OpFAdd:
@@ -173,7 +196,7 @@ AluWork OpCounts::ArithmeticWork(const ir::Instruction& instruction,
         auto here = block_of_.find(instruction.result);
         if (uses != uses_.end() && uses->second.size() == 1 && block != block_of_.end() &&
             here != block_of_.end() && block->second == here->second &&
-            module_.ComponentCount(producer->type) == result_n) {
+            module_.ComponentCount(producer->type) == module_.ComponentCount(instruction.type)) {
           work.fused_simple = result_n;  // issues with the multiply as one MAD
           work.fused_vector = std::ceil(result_n / 4.0);
           return work;
@@ -197,7 +220,8 @@ AluWork OpCounts::ArithmeticWork(const ir::Instruction& instruction,
     }
     case spv::OpMatrixTimesVector: {
       // Column-major: one MAD per column and row; one vector MAD per column.
-      const uint32_t columns = ops.empty() ? 1 : components_of(ops[0]) / std::max(1u, result_n);
+      const uint32_t rows = std::max(1u, module_.ComponentCount(instruction.type));
+      const uint32_t columns = ops.empty() ? 1 : components_of(ops[0]) / rows;
       work.simple = static_cast<double>(columns) * result_n;
       work.vector = columns * std::ceil(result_n / 4.0);
       return work;

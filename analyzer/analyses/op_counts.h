@@ -14,6 +14,8 @@
 
 namespace tierlint {
 
+class LaneUsage;  // analyses/lane_usage.h
+
 enum class Precision : uint8_t { kFp32, kFp16, kInt, kCount };
 constexpr size_t kPrecisionCount = static_cast<size_t>(Precision::kCount);
 const char* PrecisionName(Precision p);  // "fp32", "fp16", "int"
@@ -91,8 +93,10 @@ struct LineCounts {
 
 class OpCounts {
  public:
+  // `lanes`, when given, marks the work on result components nothing reads
+  // (AluWork::dead_*).
   OpCounts(const ir::Module& module, const ir::Function& function, const ControlFlow& cfg,
-           bool fragment_stage);
+           bool fragment_stage, const LaneUsage* lanes = nullptr);
 
   const std::vector<BlockWork>& blocks() const { return blocks_; }
   const std::vector<TextureFetch>& fetches() const { return fetches_; }
@@ -108,6 +112,9 @@ class OpCounts {
   void CountInstruction(const ir::Instruction& instruction, uint32_t block);
   Precision PrecisionOf(const ir::Instruction& instruction) const;
   AluWork ArithmeticWork(const ir::Instruction& instruction, const OpCostEntry& entry) const;
+  // The work of the instruction computing `result_n` components of its result.
+  AluWork ComponentWork(const ir::Instruction& instruction, const OpCostEntry& entry,
+                        uint32_t result_n) const;
   TextureFetch AnalyzeFetch(const ir::Instruction& instruction, uint32_t block) const;
   bool IsDirectVarying(ir::Id value) const;
   bool IsUniformValue(ir::Id value, int depth = 0) const;
@@ -117,6 +124,7 @@ class OpCounts {
   const ir::Module& module_;
   const ir::Function& function_;
   bool fragment_stage_;
+  const LaneUsage* lanes_;
   std::vector<BlockWork> blocks_;
   std::vector<TextureFetch> fetches_;
   std::map<LineKey, LineCounts> lines_;

@@ -357,7 +357,12 @@ AluWork& AluWork::operator+=(const AluWork& other) {
   vector += other.vector;
   fused_simple += other.fused_simple;
   fused_vector += other.fused_vector;
-  for (size_t i = 0; i < kComplexOpCount; ++i) complex[i] += other.complex[i];
+  dead_simple += other.dead_simple;
+  dead_fused_simple += other.dead_fused_simple;
+  for (size_t i = 0; i < kComplexOpCount; ++i) {
+    complex[i] += other.complex[i];
+    dead_complex[i] += other.dead_complex[i];
+  }
   return *this;
 }
 
@@ -367,7 +372,10 @@ AluWork AluWork::operator*(double factor) const {
   out.vector *= factor;
   out.fused_simple *= factor;
   out.fused_vector *= factor;
+  out.dead_simple *= factor;
+  out.dead_fused_simple *= factor;
   for (double& c : out.complex) c *= factor;
+  for (double& c : out.dead_complex) c *= factor;
   return out;
 }
 

@@ -39,6 +39,13 @@ struct AluWork {
   // `simple`/`vector`); a pipe without fused MADs pays for them again.
   double fused_simple = 0;
   double fused_vector = 0;
+  // Of the scalar work above, what computes result components nothing reads
+  // (a vec4 multiply of which only .xyz is used: one dead component). A
+  // compiler that drops dead components (`removes_dead_lanes`) does not issue
+  // it on a scalar pipe, nor the dead components' complex ops on any pipe.
+  double dead_simple = 0;
+  double dead_fused_simple = 0;
+  std::array<double, kComplexOpCount> dead_complex{};
 
   double complex_total() const;
   AluWork& operator+=(const AluWork& other);

@@ -27,8 +27,8 @@ const ControlFlow& ShaderAnalysis::control_flow() {
 
 const OpCounts& ShaderAnalysis::op_counts() {
   if (!op_counts_)
-    op_counts_ =
-        std::make_unique<OpCounts>(module_, *entry_, control_flow(), stage_ == Stage::kFragment);
+    op_counts_ = std::make_unique<OpCounts>(module_, *entry_, control_flow(),
+                                            stage_ == Stage::kFragment, &lane_usage());
   return *op_counts_;
 }
 

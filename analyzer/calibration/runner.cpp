@@ -178,7 +178,12 @@ ModelNumbers Measure(ShaderAnalysis& analysis, const GpuModel& model, const Tier
   n.occupancy =
       score.max_threads ? static_cast<double>(score.occupancy_threads) / score.max_threads : kNaN;
   const PathCounts counts = StaticCounts(analysis);
-  n.complex = counts.alu.Sum().complex_total();
+  // The complex ops the model issues: without the dead components' where the
+  // compiler drops them (as ComplexCycles counts them).
+  const AluWork sum = counts.alu.Sum();
+  n.complex = sum.complex_total();
+  if (stage.alu.removes_dead_lanes)
+    for (double dead : sum.dead_complex) n.complex -= dead;
   n.texture = profile.family == "malioc" ? n.tex : counts.tex_total;
   return n;
 }

@@ -47,10 +47,14 @@ double SimpleCycles(const AluByPrecision& alu, const StageModel& stage) {
   double cycles = 0;
   for (size_t p = 0; p < kPrecisionCount; ++p) {
     const AluWork& work = alu.by_precision[p];
-    // Vector pipes issue vector instructions; scalar pipes issue components.
-    double issued = stage.alu.is_vector() ? work.vector : work.simple;
+    // Vector pipes issue vector instructions; scalar pipes issue components,
+    // without the dead ones where the compiler drops them.
+    const bool drop = stage.alu.removes_dead_lanes && !stage.alu.is_vector();
+    double issued =
+        stage.alu.is_vector() ? work.vector : work.simple - (drop ? work.dead_simple : 0);
     if (!stage.alu.fused_mad)
-      issued += stage.alu.is_vector() ? work.fused_vector : work.fused_simple;
+      issued += stage.alu.is_vector() ? work.fused_vector
+                                      : work.fused_simple - (drop ? work.dead_fused_simple : 0);
     cycles += issued / Positive(SimpleRate(static_cast<Precision>(p), stage));
   }
   return cycles / lanes;
@@ -60,8 +64,12 @@ double ComplexCycles(const AluByPrecision& alu, const StageModel& stage) {
   const double lanes = Positive(stage.alu.lanes_per_core.value);
   const AluWork sum = alu.Sum();
   double cycles = 0;
+  // Complex ops are scalar on every pipe: a dead component's is never issued
+  // where the compiler drops dead components.
+  const bool drop = stage.alu.removes_dead_lanes;
   for (size_t k = 0; k < kComplexOpCount; ++k)
-    cycles += sum.complex[k] * stage.alu.complex_cycles[k].value;
+    cycles +=
+        (sum.complex[k] - (drop ? sum.dead_complex[k] : 0)) * stage.alu.complex_cycles[k].value;
   return cycles / Positive(stage.alu.complex_per_cycle.value) / lanes;
 }
 

@@ -124,7 +124,10 @@ int UnrollConstantTripLoops(std::vector<uint32_t>* words, spv_target_env env,
   spvtools::SpirvTools tools(env);
   tools.SetMessageConsumer(
       [](spv_message_level_t, const char*, const spv_position_t&, const char*) {});
-  if (!tools.Validate(unrolled)) return 0;
+  // The unroller must not make a module invalid. (The module before it need not
+  // pass spirv-val: glslang's OpenGL-semantics output can hold a bool in a
+  // uniform block, which the validator's universal environment refuses.)
+  if (!tools.Validate(unrolled) && tools.Validate(*words)) return 0;
   auto after = ir::ReadSpirv(unrolled);
   if (!after) return 0;
   const size_t before_loops = LoopCount(*module), after_loops = LoopCount(*after);

@@ -121,6 +121,29 @@ TEST(CostEngine, UnfusedPipePaysForTheAdd) {
   EXPECT_DOUBLE_EQ(ScoreOnModel(*input.analysis, model, Budget()).longest.alu, 4);  // 8 ops / 2
 }
 
+// Only .xy of a vec4 multiply-add and of a vec4 pow is used: a scalar pipe
+// whose compiler drops dead components issues half the simple ops and half the
+// complex ops; a vec4 pipe issues the same vector instructions either way.
+TEST(CostEngine, DeadComponentsCostOnlyWhereTheCompilerKeepsThem) {
+  auto input = AnalyzeOk(
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\nuniform vec4 a;\n"
+      "layout(location=0) out vec4 o;\n"
+      "void main() { vec4 m = v * a + v.wzyx; o = vec4(m.xy, pow(v, a).xy); }\n");
+  GpuModel scalar = MakeModel(AluOrganisation::kScalar);
+  const GpuScore keeps = ScoreOnModel(*input.analysis, scalar, Budget());
+  scalar.fragment.alu.removes_dead_lanes = true;
+  const GpuScore drops = ScoreOnModel(*input.analysis, scalar, Budget());
+  EXPECT_DOUBLE_EQ(drops.longest.alu_simple, keeps.longest.alu_simple / 2);
+  EXPECT_DOUBLE_EQ(drops.longest.alu_complex, keeps.longest.alu_complex / 2);
+
+  GpuModel vec4 = MakeModel(AluOrganisation::kVec4);
+  const GpuScore vec4_keeps = ScoreOnModel(*input.analysis, vec4, Budget());
+  vec4.fragment.alu.removes_dead_lanes = true;
+  const GpuScore vec4_drops = ScoreOnModel(*input.analysis, vec4, Budget());
+  EXPECT_DOUBLE_EQ(vec4_drops.longest.alu_simple, vec4_keeps.longest.alu_simple);
+  EXPECT_DOUBLE_EQ(vec4_drops.longest.alu_complex, vec4_keeps.longest.alu_complex / 2);
+}
+
 TEST(CostEngine, RegistersAndOccupancySteps) {
   auto input = AnalyzeOk(kShader);
   const GpuModel model = MakeModel(AluOrganisation::kVec4);

@@ -90,6 +90,17 @@ TEST(OpCounts, MatrixTimesVectorIsSixteenMads) {
   EXPECT_EQ(c.alu.Sum().vector, 4);
 }
 
+// Work on result components nothing reads is marked dead: a compiler that drops
+// dead components (removes_dead_lanes) issues only the live ones.
+TEST(OpCounts, DeadComponentsAreMarked) {
+  auto input = AnalyzeOk(Frag("", "vec4 p = pow(v, v.yxwz);\no = vec4(p.xy, 0.0, 1.0);"));
+  const AluWork sum = input.analysis->profile().longest.alu.Sum();
+  EXPECT_EQ(ComplexCount(input.analysis->profile().longest, ComplexOp::kLog), 4);
+  EXPECT_EQ(sum.dead_complex[static_cast<size_t>(ComplexOp::kLog)], 2);
+  EXPECT_EQ(sum.dead_complex[static_cast<size_t>(ComplexOp::kExp)], 2);
+  EXPECT_EQ(sum.dead_simple, 2);  // the y * log2(x) multiplies of .z and .w
+}
+
 // Short constant-trip loops are unrolled and folded as driver compilers do: the
 // loop costs what the same code written out by hand costs (no counter, compare,
 // branch or int-to-float conversion per iteration).
