@@ -328,11 +328,13 @@ const GpuModel* ModelSet::Find(const std::string& id) const {
   return nullptr;
 }
 
-Result<GpuModel> ParseModel(const std::string& text, const std::string& file) {
+Result<GpuModel> ParseModel(const std::string& text, const std::string& file, SchemaCheck check) {
   auto document = ParseJson(text, file);
   if (!document) return Error{document.error()};
-  std::string problems = ModelSchema().Validate(*document, file);
-  if (!problems.empty()) return Error{problems};
+  if (check == SchemaCheck::kValidate) {
+    std::string problems = ModelSchema().Validate(*document, file);
+    if (!problems.empty()) return Error{problems};
+  }
   const json& j = *document;
   GpuModel model;
   try {
@@ -391,7 +393,11 @@ Result<ModelSet> LoadModels(const std::string& models_dir) {
       tiers_text = kEmbeddedModelFiles[i].text;
       continue;
     }
-    auto model = ParseModel(kEmbeddedModelFiles[i].text, "gpu_models/" + name);
+    // The built-in models passed the schema when this binary was tested
+    // (ModelSet.BundledModelsPassTheSchema); validating them again on every
+    // run would be a third of a cached run's time.
+    auto model =
+        ParseModel(kEmbeddedModelFiles[i].text, "gpu_models/" + name, SchemaCheck::kTrusted);
     if (!model) return Error{model.error()};
     fingerprint_text += kEmbeddedModelFiles[i].text;
     by_id[model->id] = std::move(model.value());

@@ -113,6 +113,9 @@ struct ModelSet {
 Result<ModelSet> LoadModels(const std::string& models_dir = "");
 
 // Validates and parses one model document; errors name `file` and the key.
-Result<GpuModel> ParseModel(const std::string& text, const std::string& file);
+// kTrusted skips the schema for the built-in models, which the tests validate.
+enum class SchemaCheck { kValidate, kTrusted };
+Result<GpuModel> ParseModel(const std::string& text, const std::string& file,
+                            SchemaCheck check = SchemaCheck::kValidate);
 
 }  // namespace tierlint

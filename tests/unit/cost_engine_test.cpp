@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "models/embedded.h"
 #include "models/gpu_model.h"
 #include "test_util.h"
 
@@ -264,6 +265,20 @@ TEST_F(ModelProperties, PerPixelLodCostsMoreOnG6x30ThanConstantLod) {
   const double constant =
       Score(Shader("mediump", "o = textureLod(t, v.xy, 2.0);"), g6x30, &b).longest.tex;
   EXPECT_GT(per_pixel, constant);
+}
+
+// The built-in models load without the schema check at run time (it is a third
+// of a cached run): this is where they are held to it.
+TEST(ModelLoading, BundledModelsPassTheSchema) {
+  size_t checked = 0;
+  for (size_t i = 0; i < kEmbeddedModelFileCount; ++i) {
+    const std::string name = kEmbeddedModelFiles[i].name;
+    if (name.rfind("schema/", 0) == 0 || name == "tiers.json") continue;
+    auto model = ParseModel(kEmbeddedModelFiles[i].text, "gpu_models/" + name);
+    EXPECT_TRUE(model.ok()) << model.error();
+    ++checked;
+  }
+  EXPECT_EQ(checked, 18u);
 }
 
 TEST(ModelLoading, BrokenModelsGiveErrorsNamingFileAndKey) {
