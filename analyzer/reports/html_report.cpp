@@ -219,6 +219,8 @@ Json ScoreJson(const Json& gpu, const Json& lines, bool vector_alu) {
         {"target", Child(budget, "target").is_object() ? Child(budget, "target") : Json::object()}};
   else
     s["budget"] = nullptr;
+  s["unsupported"] =
+      Child(gpu, "unsupported").is_string() ? Child(gpu, "unsupported") : Json(nullptr);
   s["percent_of_baseline"] = Child(gpu, "percent_of_baseline").is_number()
                                  ? Number(NumberAt(gpu, "percent_of_baseline"))
                                  : Json(nullptr);

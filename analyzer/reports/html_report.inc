@@ -49,6 +49,7 @@ table.matrix td.bad { color: #8a1c1c; background: #fbe9e9; }
 .b0 { background: var(--b0); } .b1 { background: var(--b1); } .b2 { background: var(--b2); }
 .b3 { background: var(--b3); } .b4 { background: var(--b4); } .b5 { background: var(--b5); }
 .bn { background: var(--bn); }
+.nr { background: repeating-linear-gradient(135deg, var(--bn) 0 6px, transparent 6px 12px); color: #555; }
 button.link { background: none; border: 0; padding: 0; color: var(--accent); cursor: pointer; text-align: left; text-decoration: underline; }
 button.sort { background: none; border: 0; padding: 0; cursor: pointer; font-weight: 600; color: var(--fg); }
 button.sort::after { content: " \2195"; color: var(--muted); }
@@ -230,7 +231,8 @@ function regText(sc) {
 function scoreSentence(m, sc, stage) {
   var L = sc.longest, b = sc.budget, r = sc.registers, o = sc.occupancy;
   var per = stage === 'vertex' ? 'vertex' : 'fragment';
-  var s = M[m].id + ': ' + fmt(L.total, 2) + ' cycles per ' + per + ' on the longest path, ' +
+  var s = M[m].id + ': ' + (sc.unsupported ? 'cannot run the shader as written (' + sc.unsupported +
+          '); as a port: ' : '') + fmt(L.total, 2) + ' cycles per ' + per + ' on the longest path, ' +
           BOUND[L.bound] + '-bound; ';
   var t = b && b.target && b.target.width ? ' at ' + b.target.width + '\u00d7' + b.target.height + ', ' + b.target.fps +
           ' fps, ' + b.target.overdraw + '\u00d7 overdraw' : '';
@@ -304,7 +306,8 @@ function renderOverview() {
 function rerenderForTier() { renderMatrix(); renderShaderBody(); renderBaseline(); }
 function swatchLegend() {
   var items = [['b0', '\u2264 50% of budget'], ['b1', '\u2264 75%'], ['b2', '\u2264 100%'], ['b3', '\u2264 150%'],
-               ['b4', '\u2264 300%'], ['b5', '> 300%'], ['bn', 'no budget']];
+               ['b4', '\u2264 300%'], ['b5', '> 300%'], ['bn', 'no budget'],
+               ['nr', '\u2715 cannot run it (ES version, cube LOD)']];
   return el('div', {class: 'swatches', 'aria-hidden': 'true'}, items.map(function (it) {
     return el('span', null, el('span', {class: 'swatch ' + it[0]}), it[1]);
   }));
@@ -359,11 +362,11 @@ function renderMatrix() {
         if (!s) { tr.appendChild(el('td', {class: 'cell bn'}, '\u2013')); return; }
         var L = s.longest, b = s.budget;
         var text = scoreSentence(m, s, inp.stage);
-        tr.appendChild(el('td', {class: 'cell ' + bucket(b) + (inp.scores ? '' : ' same'), title: text,
+        tr.appendChild(el('td', {class: 'cell ' + (s.unsupported ? 'nr' : bucket(b)) + (inp.scores ? '' : ' same'), title: text,
             'data-model': M[m].id, 'data-share': b ? b.frame_share : ''},
           el('span', {'aria-hidden': 'true'},
-            el('span', {class: 'n'}, fmt(L.total, 1)), ' ', LETTER[L.bound] || '?', el('br'),
-            el('span', {class: 'sub'}, (b ? pct(b.frame_share) : '\u2013') + ' \u00b7 ' + regText(s))),
+            el('span', {class: 'n'}, fmt(L.total, 1)), ' ', LETTER[L.bound] || '?', s.unsupported ? ' \u2715' : '', el('br'),
+            el('span', {class: 'sub'}, s.unsupported ? 'cannot run' : (b ? pct(b.frame_share) : '\u2013') + ' \u00b7 ' + regText(s))),
           el('span', {class: 'sr'}, text)));
       });
     }
