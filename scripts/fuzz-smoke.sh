@@ -6,6 +6,9 @@
 # target crashes; the input is kept in build-fuzz/crashes/<target>/. Inputs that
 # crash or hang glslang / SPIRV-Tools inside an isolated worker are no failure
 # (the product contains them); they are kept in build-fuzz/contained/<target>/.
+# A sanitizer report from a worker whose fault is in tierlint's own code (the
+# includer, loop unrolling: what runs beside glslang in the worker) fails the run
+# like a crash in the fuzzer's process (fuzz/sanitizer_reports.py sorts them).
 #
 #   FUZZ_RUNS=N       inputs per target after the seeds (default 2000)
 #   FUZZ_SECONDS=S    run each target for S seconds instead (a campaign)
@@ -26,6 +29,7 @@ command -v ninja >/dev/null && generator=(-G Ninja)
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build" "${generator[@]}" "${launcher[@]}" \
     -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
     -DTIERLINT_FUZZ=ON -DTIERLINT_BUILD_TESTS=OFF >/dev/null
 fi
 # shellcheck disable=SC2086
@@ -49,10 +53,13 @@ for f in "${sources[@]}"; do
     case "$stage" in frag | vert | comp) ;; *) continue ;; esac
     # Vulkan GLSL first, then OpenGL GLSL (ES 3.10 and desktop); ES < 3.10 gives no SPIR-V.
     out="$seeds/spirv/$i-$(basename "$f").spv"
-    # (In subshells: glslangValidator crashes on some of the malformed inputs.)
-    (glslangValidator -V -S "$stage" -o "$out" "$f") >/dev/null 2>&1 ||
-      (glslangValidator -G -S "$stage" --auto-map-locations --auto-map-bindings -o "$out" "$f") \
-        >/dev/null 2>&1 || rm -f "$out"
+    # (In subshells, the shell's own "Segmentation fault" notice silenced too:
+    # glslangValidator crashes on some of the malformed inputs.)
+    {
+      (glslangValidator -V -S "$stage" -o "$out" "$f") >/dev/null 2>&1 ||
+        (glslangValidator -G -S "$stage" --auto-map-locations --auto-map-bindings -o "$out" "$f") \
+          >/dev/null 2>&1 || rm -f "$out"
+    } 2>/dev/null
   fi
 done
 find "$shared/malformed" -name '*.spv' -exec cp {} "$seeds/spirv/" \; 2>/dev/null || true
@@ -88,12 +95,23 @@ for target in $targets; do
   runs_done=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
   found=$(find "$crashes" -type f | wc -l)
   held=$(find "$contained" -type f | wc -l)
-  summary+=("$target: exit $rc, $runs_done executions, $found crash/timeout/oom inputs in $crashes;"
-    " $held inputs crashed or hung the isolated compiler (contained) in $contained")
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+  units=$(grep -o 'corp: [0-9]*/[0-9a-zA-Z]*' "$log" | tail -1 | cut -d' ' -f2 || echo '?')
+  # Reports printed by compile workers: contained (glslang / SPIRV-Tools) or ours.
+  triage=$(python3 "$root/fuzz/sanitizer_reports.py" "$root" "$log") || rc_triage=$?
+  summary+=("$target: exit $rc, $runs_done executions ($rate/s), corpus $units (units/bytes);"
+    "  $found crash/timeout/oom inputs in $crashes;"
+    "  $held inputs crashed or hung the isolated compiler (contained) in $contained;"
+    "  worker $(tail -1 <<<"$triage")")
   if [[ $rc -ne 0 ]]; then
     status=1
     grep -E -A30 '==ERROR|runtime error|Sanitizer|deadly signal|Timeout|out-of-memory' "$log" | head -60
   fi
+  if [[ ${rc_triage:-0} -ne 0 ]]; then
+    status=1
+    grep -v '^contained' <<<"$triage" | head -60
+  fi
+  unset rc_triage
 done
 printf '%s\n' "${summary[@]}"
 exit $status

@@ -1,5 +1,7 @@
 """The fuzzers' regression inputs (tests/data/fuzz-regressions/) through the CLI: no crash,
-no hang, exit 0 or 2, a complete JSON report, and a message naming the file on failure."""
+no hang, exit 0 or 2, a complete JSON report, and a message naming the file on failure.
+Inputs named contained-* crash glslang or SPIRV-Tools themselves: they must be reported
+'crashed' (the isolated worker died, tierlint did not) with the rest of the run intact."""
 import json
 import os
 import shutil
@@ -49,6 +51,7 @@ for kind in ("source", "spirv"):
         rc, out, err = tierlint("analyze", copy, GOOD, "--format", "json", "--timeout", "20")
         label = f"{os.path.relpath(path, SOURCE)}: "
         check(rc in (0, 2), label + f"exit 0 or 2 (got {rc}): {err[-400:]!r}")
+        report = None
         try:
             report = json.loads(out)
             good = [e for e in report["inputs"] if e["file"] == GOOD]
@@ -57,6 +60,11 @@ for kind in ("source", "spirv"):
             check(False, label + "a complete JSON report")
         if rc == 2:
             check(copy in err, label + f"the message names the file: {err[:300]!r}")
+        if os.path.basename(path).startswith("contained-"):
+            bad = [e for e in (report or {}).get("inputs", []) if e.get("file") == copy]
+            check(rc == 2 and bad and all(e["status"] == "crashed" for e in bad),
+                  label + f"contained: reported 'crashed' with exit 2 (got {rc}, "
+                  f"{[e['status'] for e in bad]})")
 
 for path in regression_files("config"):
     count += 1
