@@ -84,12 +84,14 @@ for target in $targets; do
   [[ -n "$seconds" ]] && limit=(-max_total_time="$seconds")
   dict=()
   [[ -n "${dict_of[$target]}" ]] && dict=(-dict="$root/fuzz/${dict_of[$target]}")
+  dirs=("$corpus" "$seeds/$kind")
+  [[ -d "$root/tests/data/fuzz-regressions/$kind" ]] && dirs+=("$root/tests/data/fuzz-regressions/$kind")
   log="$build/$target.log"
   echo "== $target: ${limit[*]}"
   set +e
   TIERLINT_FUZZ_CONTAINED_DIR="$contained" "$build/fuzz/$target" "${limit[@]}" "${dict[@]}" -timeout=60 -rss_limit_mb=6144 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" \
-    "$corpus" "$seeds/$kind" "$root/tests/data/fuzz-regressions/$kind" >"$log" 2>&1
+    "${dirs[@]}" >"$log" 2>&1
   rc=$?
   set -e
   runs_done=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
@@ -105,11 +107,12 @@ for target in $targets; do
     "  worker $(tail -1 <<<"$triage")")
   if [[ $rc -ne 0 ]]; then
     status=1
-    grep -E -A30 '==ERROR|runtime error|Sanitizer|deadly signal|Timeout|out-of-memory' "$log" | head -60
+    # (head closes the pipe early: grep's SIGPIPE is no failure of this script.)
+    grep -E -A30 '==ERROR|runtime error|Sanitizer|deadly signal|Timeout|out-of-memory|exiting' "$log" | head -60 || true
   fi
   if [[ ${rc_triage:-0} -ne 0 ]]; then
     status=1
-    grep -v '^contained' <<<"$triage" | head -60
+    grep -v '^contained' <<<"$triage" | head -60 || true
   fi
   unset rc_triage
 done

@@ -114,7 +114,7 @@ AluByPrecision AluByPrecision::operator*(double factor) const {
 
 OpCounts::OpCounts(const ir::Module& module, const ir::Function& function, const ControlFlow& cfg,
                    bool fragment_stage, const LaneUsage* lanes)
-    : module_(module), function_(function), fragment_stage_(fragment_stage), lanes_(lanes) {
+    : module_(module), fragment_stage_(fragment_stage), lanes_(lanes) {
   (void)cfg;
   blocks_.resize(function.blocks.size());
   for (uint32_t b = 0; b < function.blocks.size(); ++b) {

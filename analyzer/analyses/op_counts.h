@@ -122,7 +122,6 @@ class OpCounts {
   std::string FileName(ir::Id file) const;
 
   const ir::Module& module_;
-  const ir::Function& function_;
   bool fragment_stage_;
   const LaneUsage* lanes_;
   std::vector<BlockWork> blocks_;

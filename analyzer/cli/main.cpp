@@ -55,14 +55,20 @@ struct CommonArgs {
   bool quiet = false;
 };
 
+// A list option takes one value per occurrence (repeat it, or separate with
+// commas where it has a delimiter), as a compiler's -D and -I do: CLI11's
+// default would let `--gpu mali-400-mp shader.frag` swallow the shader path.
+CLI::Option* OneValueEach(CLI::Option* option) { return option->allow_extra_args(false); }
+
 void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_option("paths", args->paths, "Shader files or directories")->required();
-  cmd->add_option("-D,--define", args->defines, "NAME[=VALUE] for every input");
-  cmd->add_option("-I,--include-dir", args->include_dirs, "Folder searched by #include");
+  OneValueEach(cmd->add_option("-D,--define", args->defines, "NAME[=VALUE] for every input"));
+  OneValueEach(
+      cmd->add_option("-I,--include-dir", args->include_dirs, "Folder searched by #include"));
   cmd->add_option("--stage", args->stage, "Stage of .glsl/.hlsl inputs: vert, frag, comp");
   cmd->add_option("--entry", args->entry, "Entry point of HLSL inputs");
-  cmd->add_option("--gpu", args->gpus, "GPU model ids (comma-separated; default: all)")
-      ->delimiter(',');
+  OneValueEach(cmd->add_option("--gpu", args->gpus, "GPU model ids (comma-separated; default: all)")
+                   ->delimiter(','));
   cmd->add_option("--tier", args->tier, "Only models of this tier")
       ->check(CLI::IsMember({"low", "mid", "high"}));
   cmd->add_option("--models", args->models_dir, "Folder of extra or overriding model files");
@@ -71,8 +77,8 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_option("--timeout", args->timeout,
                   "Seconds one input may spend compiling before it is stopped (default 20)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--variant", args->variants,
-                  "A variant axis: 'A,B' (_ = no keyword); repeatable");
+  OneValueEach(cmd->add_option("--variant", args->variants,
+                               "A variant axis: 'A,B' (_ = no keyword); repeatable"));
   cmd->add_option("--max-variants", args->max_variants, "Most variants per file (default 256)");
   cmd->add_option("--config", args->config,
                   "Config file for every input (else .tierlint.json found upward)");
@@ -664,10 +670,10 @@ int main(int argc, char** argv) {
                    "Reference: a shader-db CSV or a malioc --format json report")
       ->required();
   calibrate_cmd->add_option("--gpu", calibrate.options.gpu, "GPU model id")->required();
-  calibrate_cmd
-      ->add_option("--target", calibrate.options.targets,
-                   "Reference targets (default: the model's, e.g. lima-pp,lima-gp)")
-      ->delimiter(',');
+  OneValueEach(calibrate_cmd
+                   ->add_option("--target", calibrate.options.targets,
+                                "Reference targets (default: the model's, e.g. lima-pp,lima-gp)")
+                   ->delimiter(','));
   calibrate_cmd->add_flag("--fit", calibrate.options.fit,
                           "Fit the model's numbers on the training shaders");
   calibrate_cmd->add_option("--out", calibrate.out, "With --fit: write the fitted model file");
@@ -677,10 +683,10 @@ int main(int argc, char** argv) {
                             "Held-out shaders: fraction:F (default 0.25), set:NAME or none");
   calibrate_cmd->add_option("--proxy", calibrate.options.proxy,
                             "Reference column used as cycles instead of the default");
-  calibrate_cmd
-      ->add_option("--fit-params", calibrate.options.fit_only,
-                   "Fit only these numbers (e.g. alu.simple_per_cycle,pipe_overlap)")
-      ->delimiter(',');
+  OneValueEach(calibrate_cmd
+                   ->add_option("--fit-params", calibrate.options.fit_only,
+                                "Fit only these numbers (e.g. alu.simple_per_cycle,pipe_overlap)")
+                   ->delimiter(','));
   calibrate_cmd->add_option("--label", calibrate.options.label,
                             "The reference's name in fitted sources (e.g. 'Mesa 22.3.6 lima')");
   calibrate_cmd->add_option("--models", calibrate.options.models_dir,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tierlint {
@@ -19,6 +20,16 @@ struct SourceLocation {
 };
 
 struct Diagnostic {
+  Diagnostic() = default;
+  // (A constructor rather than aggregate initialization: most diagnostics have
+  // no notes, and {severity, location, message} then says so without warnings.)
+  Diagnostic(Severity severity, SourceLocation location, std::string message,
+             std::vector<std::string> notes = {})
+      : severity(severity),
+        location(std::move(location)),
+        message(std::move(message)),
+        notes(std::move(notes)) {}
+
   Severity severity = Severity::kError;
   SourceLocation location;
   std::string message;             // lower-case, one sentence

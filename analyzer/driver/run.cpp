@@ -238,6 +238,24 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
   return j.dump();
 }
 
+bool SameDiagnostic(const Diagnostic& a, const Diagnostic& b) {
+  return a.severity == b.severity && a.location.file == b.location.file &&
+         a.location.line == b.location.line && a.location.column == b.location.column &&
+         a.message == b.message && a.notes == b.notes;
+}
+
+// "in variant FAST (1 of 4)": a diagnostic that only some variants of a file
+// give names them, so the user knows which keywords to set to reproduce it.
+std::string VariantsNote(const std::vector<std::string>& names, size_t variant_count) {
+  std::string list;
+  for (const std::string& name : names) {
+    if (!list.empty()) list += ", ";
+    list += name.empty() ? "the one without keywords" : name;
+  }
+  return std::string(names.size() == 1 ? "in variant " : "in variants ") + list + " (" +
+         std::to_string(names.size()) + " of " + std::to_string(variant_count) + ")";
+}
+
 FileResult ProcessFile(const std::string& file, size_t file_index, const RunOptions& options,
                        const ModelSet& models, const std::vector<const GpuModel*>& selected,
                        const std::vector<GpuScore>& baseline_scores, const LintConfig& config) {
@@ -245,9 +263,18 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
   std::vector<AnalyzedInput> variants = AnalyzeFileVariants(file, options, config);
   std::vector<std::string> included;
   bool suppressions_read = false;
+  // Each diagnostic with the variants it came from: printed once per file.
+  std::vector<std::pair<Diagnostic, std::vector<std::string>>> printed;
   for (size_t v = 0; v < variants.size(); ++v) {
     AnalyzedInput& input = variants[v];
-    for (const Diagnostic& d : input.diagnostics) result.diagnostics.push_back(d);
+    for (const Diagnostic& d : input.diagnostics) {
+      auto same = std::find_if(printed.begin(), printed.end(),
+                               [&](const auto& p) { return SameDiagnostic(p.first, d); });
+      if (same == printed.end())
+        printed.push_back({d, {input.variant_name}});
+      else if (same->second.back() != input.variant_name)
+        same->second.push_back(input.variant_name);
+    }
     if (input.status != InputStatus::kOk) result.bad_input = true;
     for (const std::string& inc : input.included_files)
       if (std::find(included.begin(), included.end(), inc) == included.end())
@@ -303,6 +330,11 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
       input.analysis.reset();
     }
     result.entries.push_back(std::move(j));
+  }
+  for (auto& [diagnostic, in_variants] : printed) {
+    if (in_variants.size() < variants.size())
+      diagnostic.notes.push_back(VariantsNote(in_variants, variants.size()));
+    result.diagnostics.push_back(std::move(diagnostic));
   }
   for (const std::string& path : included) {
     bool ok = false;

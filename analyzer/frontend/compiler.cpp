@@ -357,8 +357,8 @@ EShMessages SetUpShader(glslang::TShader& shader, const CompileInput& input,
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
   }
   return static_cast<EShMessages>(EShMsgSpvRules | EShMsgDebugInfo |
-                                  (vulkan || hlsl ? EShMsgVulkanRules : 0) |
-                                  (hlsl ? EShMsgReadHlsl : 0));
+                                  (vulkan || hlsl ? EShMsgVulkanRules : EShMsgDefault) |
+                                  (hlsl ? EShMsgReadHlsl : EShMsgDefault));
 }
 
 std::string FullPreamble(const std::string& preamble, const CompileOptions& options) {

@@ -27,6 +27,35 @@ check(rc == 2, "an unknown GPU id exits 2")
 rc, _, _ = run("analyze", good, "--format", "yaml")
 check(rc == 2, "a bad option value exits 2")
 
+# List options take one value each, as a compiler's -D and -I do: the path after
+# them is still a path, and repeating the option adds values.
+rc, report, err = run_json("analyze", "--gpu", "mali-400-mp", good, "-D", "UNUSED=1", bad,
+                           "--format", "json")
+check({e["file"] for e in report["inputs"]} == {good, bad} and
+      [m["id"] for m in report["models"]] == ["mali-400-mp"],
+      f"--gpu ID and -D X take one value and leave the paths after them alone: {err!r}")
+rc, report, _ = run_json("analyze", good, "--gpu", "mali-400-mp", "--gpu", "sgx-54x,g6x30",
+                         "--format", "json")
+check([m["id"] for m in report["models"]] == ["mali-400-mp", "sgx-54x", "g6x30"],
+      "--gpu repeats and takes comma-separated ids")
+
+# A diagnostic that every variant of a file gives is printed once; one that only
+# some variants give names them.
+everywhere = os.path.join(tmp, "everywhere.frag")
+fast_only = os.path.join(tmp, "fast_only.frag")
+with open(everywhere, "w") as f:
+    f.write("#version 100\n#pragma multi_compile _ FAST\nprecision mediump float;\nvoid main() {\n"
+            "  gl_FragColor = vec4(everywhere);\n#ifdef FAST\n  gl_FragColor *= 0.5;\n#endif\n}\n")
+with open(fast_only, "w") as f:
+    f.write("#version 100\n#pragma multi_compile _ FAST\nprecision mediump float;\nvoid main() {\n"
+            "  gl_FragColor = vec4(1.0);\n"
+            "#ifdef FAST\n  gl_FragColor = vec4(fast_only);\n#endif\n}\n")
+rc, _, err = run("analyze", everywhere, fast_only, "--gpu", "mali-400-mp", "--format", "json")
+check(rc == 2 and err.count("'everywhere'") == 1 and "(2 of 2)" not in err,
+      f"an error every variant gives is printed once, without a variant note: {err!r}")
+check(err.count("'fast_only'") == 1 and "in variant FAST (1 of 2)" in err,
+      f"an error only one variant gives names that variant: {err!r}")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
