@@ -46,6 +46,7 @@ struct CommonArgs {
   size_t max_file_size = 4u << 20;
   std::vector<std::string> variants;
   size_t max_variants = 256;
+  uint64_t max_macro_expansion = 262144;
   std::string config;
   size_t jobs = 0;      // 0 = the machine's cores
   double timeout = 20;  // seconds one input may spend in the compiler
@@ -80,6 +81,8 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   OneValueEach(cmd->add_option("--variant", args->variants,
                                "A variant axis: 'A,B' (_ = no keyword); repeatable"));
   cmd->add_option("--max-variants", args->max_variants, "Most variants per file (default 256)");
+  cmd->add_option("--max-macro-expansion", args->max_macro_expansion,
+                  "Most tokens one macro use may expand to (default 262144; 0: no limit)");
   cmd->add_option("--config", args->config,
                   "Config file for every input (else .tierlint.json found upward)");
   cmd->add_option("-j,--jobs", args->jobs, "Worker threads (default: the machine's cores)");
@@ -230,6 +233,7 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
   o.input.max_file_bytes = args.max_file_size;
   o.input.compile.include_dirs = args.include_dirs;
   o.input.compile.entry_point = args.entry;
+  o.input.compile.max_macro_expansion = args.max_macro_expansion;
   for (const std::string& d : args.defines) {
     auto eq = d.find('=');
     o.input.compile.defines.push_back(eq == std::string::npos

@@ -225,6 +225,7 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
   for (const auto& [name, value] : c.defines) defines.push_back(name + "=" + value);
   j["defines"] = defines;
   j["entry"] = c.entry_point;
+  j["max_macro_expansion"] = c.max_macro_expansion;
   j["stage"] = options.input.stage ? StageName(*options.input.stage) : "";
   j["max_file_bytes"] = options.input.max_file_bytes;
   j["variants"] = options.variant_axes;

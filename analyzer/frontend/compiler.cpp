@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <regex>
@@ -18,6 +19,7 @@
 #include "frontend/isolated_compiler.h"
 #include "frontend/lifting.h"
 #include "frontend/loop_unrolling.h"
+#include "frontend/macro_expansion.h"
 
 namespace tierlint {
 namespace fs = std::filesystem;
@@ -368,6 +370,65 @@ std::string FullPreamble(const std::string& preamble, const CompileOptions& opti
   return full;
 }
 
+// The headers of the `#include "x"` (false, x) and `#include <x>` (true, x)
+// lines of a text.
+std::vector<std::pair<bool, std::string>> IncludeDirectives(const std::string& text) {
+  std::vector<std::pair<bool, std::string>> out;
+  for (size_t at = text.find("include"); at != std::string::npos;
+       at = text.find("include", at + 7)) {
+    size_t hash = at;
+    while (hash > 0 && (text[hash - 1] == ' ' || text[hash - 1] == '\t')) --hash;
+    if (hash == 0 || text[hash - 1] != '#') continue;
+    size_t line = hash - 1;
+    while (line > 0 && (text[line - 1] == ' ' || text[line - 1] == '\t')) --line;
+    if (line > 0 && text[line - 1] != '\n') continue;
+    size_t open = at + 7;
+    while (open < text.size() && (text[open] == ' ' || text[open] == '\t')) ++open;
+    if (open >= text.size() || (text[open] != '"' && text[open] != '<')) continue;
+    const char close_char = text[open] == '<' ? '>' : '"';
+    const size_t close = text.find_first_of(std::string(1, close_char) + "\n", open + 1);
+    if (close == std::string::npos || text[close] != close_char) continue;
+    out.emplace_back(close_char == '>', text.substr(open + 1, close - open - 1));
+  }
+  return out;
+}
+
+// The macro expansion bound (frontend/macro_expansion.h) over the preamble, the
+// shader and every file it may include, found as glslang's includer finds them
+// (each once; includes inside #if branches too: the bound is conservative).
+std::optional<Diagnostic> CheckMacroExpansion(const CompileInput& input,
+                                              const CompileOptions& options,
+                                              const std::string& text,
+                                              const std::string& full_preamble) {
+  if (options.max_macro_expansion == 0) return std::nullopt;
+  if (text.find("#") == std::string::npos && full_preamble.empty()) return std::nullopt;
+  std::vector<MacroSourceText> texts{{"", full_preamble}, {input.path, text}};
+  Includer includer(input.path, options.include_dirs, options.max_include_depth);
+  constexpr size_t kMostFiles = 256;
+  std::vector<std::string> seen;
+  // Depth-first, as the preprocessor reads them; `releaseInclude` keeps the
+  // includer's chain (its cycle check) in step. `content` is a copy: `texts` grows.
+  std::function<void(std::string, const std::string&, size_t)> gather =
+      [&](std::string content, const std::string& from, size_t depth) {
+        for (const auto& [system, header] : IncludeDirectives(content)) {
+          if (texts.size() >= kMostFiles) return;
+          auto* result = system ? includer.includeSystem(header.c_str(), from.c_str(), depth + 1)
+                                : includer.includeLocal(header.c_str(), from.c_str(), depth + 1);
+          if (!result) continue;
+          if (!result->headerName.empty() &&
+              std::find(seen.begin(), seen.end(), result->headerName) == seen.end()) {
+            const std::string name = result->headerName;
+            seen.push_back(name);
+            texts.push_back({name, std::string(result->headerData, result->headerLength)});
+            gather(texts.back().text, name, depth + 1);
+          }
+          includer.releaseInclude(result);
+        }
+      };
+  if (text.find("#include") != std::string::npos) gather(text, input.path, 0);
+  return FindOversizedMacroUse(texts, options.max_macro_expansion);
+}
+
 GlslangAttempt RunGlslang(const CompileInput& input, const CompileOptions& options,
                           const std::string& text, const std::string& preamble, bool vulkan,
                           bool hlsl) {
@@ -466,9 +527,11 @@ Result<std::string> Preprocess(const CompileInput& input, const CompileOptions& 
         text.find("GL_GOOGLE_include_directive") == std::string::npos)
       preamble = "#extension GL_GOOGLE_include_directive : enable\n" + preamble;
   }
+  const std::string full_preamble = FullPreamble(preamble, options);
+  if (auto oversized = CheckMacroExpansion(input, options, text, full_preamble))
+    return Error{FormatDiagnostic(*oversized)};
   glslang::TShader shader(ToGlslang(input.stage));
   const ShaderStrings strings(text, input.path);
-  const std::string full_preamble = FullPreamble(preamble, options);
   const EShMessages messages = SetUpShader(shader, input, options, text, full_preamble,
                                            LooksLikeVulkanGlsl(text), hlsl, strings);
   Includer includer(input.path, options.include_dirs, options.max_include_depth);
@@ -523,6 +586,10 @@ CompiledShader Compile(const CompileInput& input, const CompileOptions& options)
       preamble = "#extension GL_GOOGLE_include_directive : enable\n" + preamble;
   }
 
+  if (auto oversized = CheckMacroExpansion(input, options, text, FullPreamble(preamble, options))) {
+    out.diagnostics.push_back(std::move(*oversized));
+    return out;
+  }
   const bool vulkan_first =
       hlsl || (!out.language.es && out.language.version >= 330 && LooksLikeVulkanGlsl(text)) ||
       (out.language.es && out.language.version >= 310 && LooksLikeVulkanGlsl(text));

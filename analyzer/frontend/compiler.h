@@ -22,6 +22,8 @@ struct CompileOptions {
   std::vector<std::pair<std::string, std::string>> defines;  // NAME, VALUE ("" = defined)
   std::string entry_point = "main";
   int max_include_depth = 32;
+  // Most tokens one macro use may expand to (frontend/macro_expansion.h); 0 = no limit.
+  uint64_t max_macro_expansion = 262144;
   bool optimize = true;
   // When set, Compile() and Preprocess() run in one of this pool's worker
   // processes, so a crash or a hang in glslang or SPIRV-Tools costs only this

@@ -141,6 +141,8 @@ std::string EncodeRequest(Operation op, const CompileInput& input, const Compile
   }
   w.Str(options.entry_point);
   w.I32(options.max_include_depth);
+  w.U32(static_cast<uint32_t>(options.max_macro_expansion >> 32));
+  w.U32(static_cast<uint32_t>(options.max_macro_expansion));
   w.U8(options.optimize ? 1 : 0);
   return w.Take();
 }
@@ -165,6 +167,8 @@ bool DecodeRequest(const std::string& bytes, Operation* op, CompileInput* input,
   }
   options->entry_point = r.Str();
   options->max_include_depth = r.I32();
+  const uint64_t expansion_high = r.U32();
+  options->max_macro_expansion = expansion_high << 32 | r.U32();
   options->optimize = r.U8() != 0;
   options->isolation = nullptr;
   return r.done() && (*op == kOpCompile || *op == kOpPreprocess);

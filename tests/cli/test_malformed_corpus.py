@@ -16,7 +16,7 @@ if not os.path.exists(MANIFEST):
     print(f"skipped: {MANIFEST} is absent")
     sys.exit(SKIP)
 
-TIMEOUT = 10  # --timeout: the two expansion bombs end by this or by the memory limit
+TIMEOUT = 10  # --timeout: what an input the limits do not catch may take
 GOOD = os.path.join(SOURCE, "shaders/brdf/old_school_blinn_phong.frag")
 tmp = temp_dir()
 ENV = dict(os.environ, XDG_CACHE_HOME=os.path.join(tmp, "cache"))
@@ -93,6 +93,11 @@ for entry in entries:
         check(bool(first) and "error:" in first,
               label + f"an error naming the file: {err[:300]!r}")
     check(seconds < TIMEOUT * 3, label + f"bounded time ({seconds:.1f} s)")
+    if "macro_ex" in entry["path"]:
+        # The expansion bombs are refused from their #define lines, before glslang
+        # spends the timeout (or gigabytes) expanding them.
+        check(status == "error" and "--max-macro-expansion" in err and seconds < TIMEOUT / 2,
+              label + f"refused by the macro expansion limit in {seconds:.1f} s: {err[:300]!r}")
 
 # All of them in one run: the good shader after 64 bad inputs is still analyzed.
 rc, report, err, seconds = analyze([e["path"] for e in entries] + [GOOD])
