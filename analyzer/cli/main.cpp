@@ -153,8 +153,7 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
     return false;
   }
   out->models = std::move(models.value());
-  // The config that chooses models and tiers: --config, else the one found
-  // upward from the first input.
+  // --config: one config for every input.
   if (!args.config.empty()) {
     auto config = LoadConfig(args.config);
     if (!config) {
@@ -163,36 +162,64 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
     }
     out->options.config = config.value();
   }
-  LintConfig selection_config;
-  if (out->options.config) {
-    selection_config = *out->options.config;
-  } else if (!args.paths.empty()) {
-    if (auto path = FindConfigFor(args.paths.front())) {
-      auto config = LoadConfig(*path);
-      if (!config) {
-        std::cerr << config.error() << "\n";
-        return false;
-      }
-      selection_config = config.value();
-    }
-  }
-  out->fail_on = selection_config.fail_on;
+  // Which GPUs: --gpu / --tier on the command line choose for every input.
+  // Otherwise each input's config (--config, or the nearest .tierlint.json)
+  // chooses its own; the run scores the union, and the rules judge each input
+  // only on the GPUs its config chose (driver/run.cpp).
   std::optional<Tier> tier;
   if (!args.tier.empty()) tier = ParseTier(args.tier);
-  std::vector<std::string> gpu_ids = args.gpus;
-  if (gpu_ids.empty()) gpu_ids = selection_config.models;
-  std::vector<const GpuModel*> by_tier;
-  auto selected = SelectModels(out->models, gpu_ids, tier);
-  if (selected && !tier && !selection_config.tiers.empty()) {
-    std::vector<const GpuModel*> kept;
-    for (const GpuModel* m : *selected)
-      for (const std::string& t : selection_config.tiers)
-        if (TierName(m->tier) == t) kept.push_back(m);
-    if (kept.empty()) {
-      std::cerr << "tierlint: error: the config's tiers select no GPU model\n";
-      return false;
+  const bool from_command_line = !args.gpus.empty() || tier;
+  out->options.models_from_command_line = from_command_line;
+  std::vector<LintConfig> input_configs;
+  if (out->options.config) {
+    input_configs.push_back(*out->options.config);
+  } else {
+    std::vector<Diagnostic> ignored;  // Run() reports missing paths
+    std::vector<std::string> seen;    // config paths; "" = an input without one
+    for (const std::string& file : CollectInputs(args.paths, &ignored)) {
+      const std::string path = FindConfigFor(file).value_or("");
+      if (std::find(seen.begin(), seen.end(), path) != seen.end()) continue;
+      seen.push_back(path);
+      if (path.empty()) {
+        input_configs.emplace_back();
+      } else {
+        auto config = LoadConfig(path);
+        if (!config) {
+          std::cerr << config.error() << "\n";
+          return false;
+        }
+        input_configs.push_back(config.value());
+      }
     }
-    selected = kept;
+    if (input_configs.empty()) input_configs.emplace_back();
+  }
+  // fail_on: the first input's config says it (a run has one exit status).
+  out->fail_on = input_configs.front().fail_on;
+  Result<std::vector<const GpuModel*>> selected = Error{""};
+  if (from_command_line) {
+    selected = SelectModels(out->models, args.gpus, tier);
+  } else {
+    // In the configs' order (a config lists its GPUs in the order it wants them shown).
+    std::vector<const GpuModel*> in_order;
+    for (const LintConfig& config : input_configs) {
+      auto chosen = SelectModels(out->models, config.models, std::nullopt);
+      if (!chosen) {
+        std::cerr << (config.path.empty() ? "tierlint" : config.path)
+                  << ": error: " << chosen.error() << "\n";
+        return false;
+      }
+      size_t kept = 0;
+      for (const GpuModel* m : *chosen) {
+        if (!ConfigWantsModel(config, *m)) continue;
+        ++kept;
+        if (std::find(in_order.begin(), in_order.end(), m) == in_order.end()) in_order.push_back(m);
+      }
+      if (kept == 0) {
+        std::cerr << config.path << ": error: the config's models and tiers select no GPU model\n";
+        return false;
+      }
+    }
+    selected = in_order;
   }
   if (!selected) {
     std::cerr << "tierlint: error: " << selected.error() << "\n";

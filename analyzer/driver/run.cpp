@@ -61,6 +61,15 @@ Result<std::vector<const GpuModel*>> SelectModels(const ModelSet& models,
   return selected;
 }
 
+bool ConfigWantsModel(const LintConfig& config, const GpuModel& model) {
+  const bool id_ok = config.models.empty() || std::find(config.models.begin(), config.models.end(),
+                                                        model.id) != config.models.end();
+  const bool tier_ok = config.tiers.empty() ||
+                       std::find(config.tiers.begin(), config.tiers.end(), TierName(model.tier)) !=
+                           config.tiers.end();
+  return id_ok && tier_ok;
+}
+
 Json ModelSummaryJson(const GpuModel& m) {
   return Json{{"id", m.id},
               {"name", m.name},
@@ -219,6 +228,7 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
   Json ids = Json::array();
   for (const GpuModel* m : selected) ids.push_back(m->id);
   j["selected"] = ids;
+  j["models_from_command_line"] = options.models_from_command_line;
   const CompileOptions& c = options.input.compile;
   j["include_dirs"] = c.include_dirs;
   Json defines = Json::array();
@@ -323,9 +333,19 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
       }
       j["gpus"] = gpus;
       j["hazards"] = HazardsToJson(*input.analysis, selected);
-      if (options.lint)
-        for (Finding& f : RunRules(*input.analysis, input, selected, scores, config))
+      if (options.lint) {
+        // The rules judge the GPUs this input's config chose (the run scores
+        // the union of every input's choice), unless --gpu / --tier chose.
+        std::vector<const GpuModel*> judged;
+        std::vector<GpuScore> judged_scores;
+        for (size_t i = 0; i < selected.size(); ++i)
+          if (options.models_from_command_line || ConfigWantsModel(config, *selected[i])) {
+            judged.push_back(selected[i]);
+            judged_scores.push_back(scores[i]);
+          }
+        for (Finding& f : RunRules(*input.analysis, input, judged, judged_scores, config))
           result.findings.emplace_back(std::move(f), input.file, input.variant_name);
+      }
       // The analysis is dropped here: only the JSON entry is kept (memory stays
       // flat however many variants a file has).
       input.analysis.reset();

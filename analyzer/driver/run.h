@@ -26,8 +26,10 @@ struct RunOptions {
   size_t max_variants = 256;
   bool lint = false;                 // run the rules, fill report["findings"]
   std::optional<LintConfig> config;  // --config: for every input (else found upward per input)
-  size_t jobs = 1;                   // worker threads
-  std::string cache_dir;             // "" = no cache
+  // --gpu / --tier chose the models: the configs' "models" and "tiers" are not applied.
+  bool models_from_command_line = false;
+  size_t jobs = 1;                          // worker threads
+  std::string cache_dir;                    // "" = no cache
   size_t shard_index = 0, shard_count = 1;  // --shard K/N: files with hash % N == K - 1
   // Called after each file (from worker threads, serialized by the caller).
   std::function<void(size_t done, size_t total, const std::string& file)> progress;
@@ -48,6 +50,9 @@ struct RunResult {
 Result<std::vector<const GpuModel*>> SelectModels(const ModelSet& models,
                                                   const std::vector<std::string>& ids,
                                                   std::optional<Tier> tier);
+
+// Whether a config's "models" and "tiers" (each empty = all) include `model`.
+bool ConfigWantsModel(const LintConfig& config, const GpuModel& model);
 
 Json ModelSummaryJson(const GpuModel& model);
 

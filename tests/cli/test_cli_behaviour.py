@@ -56,6 +56,31 @@ check(rc == 2 and err.count("'everywhere'") == 1 and "(2 of 2)" not in err,
 check(err.count("'fast_only'") == 1 and "in variant FAST (1 of 2)" in err,
       f"an error only one variant gives names that variant: {err!r}")
 
+# Each input's .tierlint.json chooses the GPUs it is judged on: the run scores the
+# union, findings of A only on A's GPUs; a folder argument finds the config in it.
+import shutil  # noqa: E402
+for name, gpu in (("A", "g6x30"), ("B", "mali-400-mp")):
+    os.makedirs(os.path.join(tmp, "cfg", name))
+    shutil.copy(os.path.join(SOURCE, "shaders/fp16/ggx_unclamped_mediump.frag"),
+                os.path.join(tmp, "cfg", name, "w.frag"))
+    with open(os.path.join(tmp, "cfg", name, ".tierlint.json"), "w") as f:
+        f.write('{"models": ["%s"]}' % gpu)
+rc, report, err = run_json("analyze", "A", "--format", "json", cwd=os.path.join(tmp, "cfg"))
+check([m["id"] for m in report["models"]] == ["g6x30"],
+      f"a folder argument's own config chooses its models: {err!r}")
+rc, report, err = run_json("lint", "B/w.frag", "A/w.frag", "--format", "json", "--fail-on", "never",
+                           cwd=os.path.join(tmp, "cfg"))
+check(sorted(m["id"] for m in report["models"]) == ["g6x30", "mali-400-mp"],
+      "two configs: the run scores the union of their models")
+judged = {(f["file"], m) for f in report["findings"] for m in f["models"]}
+check(judged and all((file, m) in {("A/w.frag", "g6x30"), ("B/w.frag", "mali-400-mp")}
+                     for file, m in judged),
+      f"each input is judged only on its config's models: {sorted(judged)}")
+rc, report, err = run_json("lint", "B/w.frag", "A/w.frag", "--gpu", "sgx-54x", "--format", "json",
+                           "--fail-on", "never", cwd=os.path.join(tmp, "cfg"))
+check({m for f in report["findings"] for m in f["models"]} == {"sgx-54x"},
+      "--gpu on the command line overrides every config's models")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
