@@ -22,6 +22,22 @@ const char* InputStatusName(InputStatus status) {
   return "error";
 }
 
+// One spelling per file: `./a.frag`, `a//b.frag` and the absolute path of a file
+// below the working folder all become the relative `a.frag` / `a/b.frag`, so
+// report paths, finding fingerprints and baselines do not depend on how CI
+// spelled the argument. Files outside the working folder keep an absolute path.
+std::string NormalInputPath(const fs::path& path) {
+  std::error_code ec;
+  const fs::path cwd = fs::current_path(ec);
+  fs::path absolute = fs::absolute(path, ec).lexically_normal();
+  if (!ec) {
+    const fs::path relative = absolute.lexically_relative(cwd);
+    if (!relative.empty() && *relative.begin() != "..") return relative.string();
+    return absolute.string();
+  }
+  return path.lexically_normal().string();
+}
+
 std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
                                        std::vector<Diagnostic>* diagnostics) {
   std::vector<std::string> out;
@@ -33,17 +49,30 @@ std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
                path, fs::directory_options::skip_permission_denied, ec);
            !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
         if (it->is_regular_file(ec) && IsShaderPath(it->path().string()))
-          found.push_back(it->path().lexically_normal().string());
+          found.push_back(NormalInputPath(it->path()));
       }
+      // A folder with no shaders is a wrong path in CI more often than not: an
+      // error, not a green run over nothing.
+      if (found.empty())
+        diagnostics->push_back(
+            {Severity::kError,
+             {path},
+             "no shader files in this folder (.vert .frag .comp .geom .tesc .tese, .vs .fs .cs "
+             ".gs .vsh .fsh .csh, NAME.STAGE.glsl, .hlsl, .spv)"});
       std::sort(found.begin(), found.end());
       out.insert(out.end(), found.begin(), found.end());
     } else if (fs::exists(path, ec)) {
-      out.push_back(path);
+      out.push_back(NormalInputPath(path));
     } else {
       diagnostics->push_back({Severity::kError, {path}, "no such file or directory"});
     }
   }
-  return out;
+  // A file named twice (or in two folder arguments) is analyzed once.
+  std::vector<std::string> unique;
+  for (std::string& file : out)
+    if (std::find(unique.begin(), unique.end(), file) == unique.end())
+      unique.push_back(std::move(file));
+  return unique;
 }
 
 AnalyzedInput AnalyzeSource(const std::string& path, const std::string& source, Stage stage,
@@ -98,7 +127,9 @@ bool LoadInput(const std::string& path, const InputOptions& options, LoadedFile*
     return false;
   }
   const std::string source = bytes.str();
-  std::optional<Stage> stage = options.stage ? options.stage : StageFromPath(path);
+  // The file name's stage wins: --stage is for names that do not say (.glsl,
+  // .hlsl), so `--stage frag` over a folder never compiles a .vert as a fragment shader.
+  std::optional<Stage> stage = StageFromPath(path) ? StageFromPath(path) : options.stage;
   if (kind == SourceKind::kSpirv && !stage) {
     // A binary says its stage in its entry point.
     std::vector<uint32_t> words;

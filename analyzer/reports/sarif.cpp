@@ -1,11 +1,32 @@
 #include "reports/sarif.h"
 
+#include <cctype>
 #include <map>
 
 #include "rules/rule.h"
 
 namespace tierlint {
 namespace {
+
+// Report paths are relative to the working folder (%SRCROOT% in CI, the
+// checkout) unless the file is outside it: then an absolute file URI, since a
+// %SRCROOT%-relative "../x" or "/abs" is not a valid location for code scanning.
+// (Percent-encoded: a URI has no spaces, '#' or '%' of its own.)
+Json ArtifactLocation(const std::string& file) {
+  std::string uri;
+  static const char kHex[] = "0123456789ABCDEF";
+  for (unsigned char c : file) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      uri += static_cast<char>(c);
+    } else {
+      uri += '%';
+      uri += kHex[c >> 4];
+      uri += kHex[c & 0xf];
+    }
+  }
+  if (!file.empty() && file[0] == '/') return {{"uri", "file://" + uri}};
+  return {{"uri", uri}, {"uriBaseId", "%SRCROOT%"}};
+}
 
 std::string Level(const std::string& severity) {
   if (severity == "error") return "error";
@@ -45,8 +66,7 @@ Json ToSarif(const Json& report) {
     result["message"] = {{"text", text}};
     result["locations"] =
         Json::array({{{"physicalLocation",
-                       {{"artifactLocation",
-                         {{"uri", f.at("file").get<std::string>()}, {"uriBaseId", "%SRCROOT%"}}},
+                       {{"artifactLocation", ArtifactLocation(f.at("file").get<std::string>())},
                         {"region", region}}}}});
     result["partialFingerprints"] = {{"tierlintFingerprint/v1", f.at("fingerprint")}};
     result["properties"] = {{"models", f.at("models")}, {"variants", f.at("variants")}};

@@ -7,7 +7,7 @@ tmp = temp_dir()
 bad = os.path.join(tmp, "bad.frag")
 with open(bad, "w") as f:
     f.write("#version 100\nprecision mediump float;\nvoid main() {\n  gl_FragColor = vec4(x);\n}\n")
-good = os.path.join(SOURCE, "shaders/brdf/old_school_blinn_phong.frag")
+good = "shaders/brdf/old_school_blinn_phong.frag"  # as reported: relative to the working folder
 
 # A compile error: file:line: error, exit 2, the other input still reported.
 rc, report, err = run_json("analyze", bad, good, "--format", "json")
@@ -80,6 +80,44 @@ rc, report, err = run_json("lint", "B/w.frag", "A/w.frag", "--gpu", "sgx-54x", "
                            "--fail-on", "never", cwd=os.path.join(tmp, "cfg"))
 check({m for f in report["findings"] for m in f["models"]} == {"sgx-54x"},
       "--gpu on the command line overrides every config's models")
+
+# One spelling per file: ./x, a//x and the absolute path below the working folder
+# all report as the relative path, with the same fingerprints (baselines hold).
+epsilon = "shaders/fp16/epsilon_1e5.frag"
+spellings = ["./" + epsilon, "shaders//fp16/epsilon_1e5.frag", os.path.join(SOURCE, epsilon)]
+seen = []
+for spelling in spellings + [epsilon]:
+    rc, report, _ = run_json("lint", spelling, "--format", "json", "--fail-on", "never")
+    seen.append(({e["file"] for e in report["inputs"]},
+                 sorted(f["fingerprint"] for f in report["findings"])))
+check(all(s == ({epsilon}, seen[-1][1]) for s in seen),
+      f"every spelling of a path reports as {epsilon} with the same fingerprints: {seen}")
+rc, report, _ = run_json("analyze", epsilon, "./" + epsilon, "--format", "json")
+check(len(report["inputs"]) == 1, "a file named twice is analyzed once")
+# Outside the working folder: an absolute file URI in SARIF, never %SRCROOT%-relative "../x".
+rc, sarif, _ = run_json("lint", os.path.join("..", epsilon), "--format",
+                        "sarif", "--fail-on", "never", cwd=os.path.join(SOURCE, "shaders"))
+uris = {loc["physicalLocation"]["artifactLocation"].get("uri")
+        for r in sarif["runs"][0]["results"] for loc in r["locations"]}
+check(uris == {"fp16/epsilon_1e5.frag"}, f"a path below the working folder is relative: {uris}")
+rc, sarif, _ = run_json("lint", os.path.join(SOURCE, epsilon), "--format", "sarif", "--fail-on",
+                        "never", cwd=tmp)
+locations = [loc["physicalLocation"]["artifactLocation"]
+             for r in sarif["runs"][0]["results"] for loc in r["locations"]]
+check(locations and all(a["uri"].startswith("file:///") and "uriBaseId" not in a
+                        for a in locations),
+      f"a file outside the working folder has an absolute file URI: {locations[:1]}")
+
+# --stage is for names that do not say: a .vert in the folder stays a vertex shader.
+rc, report, err = run_json("analyze", "shaders/brdf", "--stage", "frag", "--format", "json")
+stages = {e["file"]: e["stage"] for e in report["inputs"]}
+check(rc == 0 and stages.get("shaders/brdf/standard.vert") == "vertex",
+      f"--stage does not override a .vert's stage: rc {rc}, {err[:200]!r}")
+
+# A folder without shaders is an error (a wrong path in CI must not pass).
+os.makedirs(os.path.join(tmp, "empty"))
+rc, _, err = run("lint", os.path.join(tmp, "empty"))
+check(rc == 2 and "no shader files in this folder" in err, f"an empty folder exits 2: {err!r}")
 
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]

@@ -54,7 +54,7 @@ for kind in ("source", "spirv"):
         report = None
         try:
             report = json.loads(out)
-            good = [e for e in report["inputs"] if e["file"] == GOOD]
+            good = [e for e in report["inputs"] if e["file"] == os.path.relpath(GOOD, SOURCE)]
             check(good and good[0]["status"] == "ok", label + "the good shader is still 'ok'")
         except (json.JSONDecodeError, KeyError):
             check(False, label + "a complete JSON report")
