@@ -1,7 +1,11 @@
 #include "driver/run.h"
 
+#include <elf.h>
+#include <link.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -216,6 +220,38 @@ std::string ReadBytes(const std::string& path, bool* ok) {
   return ss.str();
 }
 
+// The linker's build ID of this executable (a hash of everything linked in),
+// read from its own ELF notes; __DATE__/__TIME__ of this file would stay the
+// same when only another source file changed.
+std::string BuildIdentity() {
+  static const std::string identity = [] {
+    std::string id;
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void* out) {
+          auto* result = static_cast<std::string*>(out);
+          for (int i = 0; i < info->dlpi_phnum; ++i) {
+            const ElfW(Phdr)& phdr = info->dlpi_phdr[i];
+            if (phdr.p_type != PT_NOTE) continue;
+            const char* at = reinterpret_cast<const char*>(info->dlpi_addr + phdr.p_vaddr);
+            const char* end = at + phdr.p_memsz;
+            while (at + sizeof(ElfW(Nhdr)) <= end) {
+              const auto* note = reinterpret_cast<const ElfW(Nhdr)*>(at);
+              const char* name = at + sizeof(ElfW(Nhdr));
+              const char* desc = name + ((note->n_namesz + 3) & ~3u);
+              if (note->n_type == NT_GNU_BUILD_ID && note->n_namesz == 4 &&
+                  std::memcmp(name, "GNU", 4) == 0 && desc + note->n_descsz <= end)
+                *result = HashHex(std::string(desc, note->n_descsz));
+              at = desc + ((note->n_descsz + 3) & ~3u);
+            }
+          }
+          return 1;  // the first object is the executable itself
+        },
+        &id);
+    return id.empty() ? std::string(__DATE__ " " __TIME__) : id;
+  }();
+  return identity;
+}
+
 // What a file's result depends on, besides the file itself.
 std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
                            const std::vector<const GpuModel*>& selected) {
@@ -223,7 +259,7 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
   j["version"] = TIERLINT_VERSION;
   // The build, so a rebuilt tierlint (new rules, new analyses) never serves
   // results an older build cached.
-  j["build"] = __DATE__ " " __TIME__;
+  j["build"] = BuildIdentity();
   j["models"] = models.fingerprint;
   Json ids = Json::array();
   for (const GpuModel* m : selected) ids.push_back(m->id);

@@ -459,6 +459,17 @@ GlslangAttempt RunGlslang(const CompileInput& input, const CompileOptions& optio
           {Severity::kError, {input.path}, "glslang could not link the shader"});
     return attempt;
   }
+  // glslang links an HLSL shader whose entry point is missing with only a
+  // warning, and makes an empty one: a shader that costs nothing would pass.
+  if (std::string(program.getInfoLog()).find("Entry point not found") != std::string::npos) {
+    attempt.diagnostics.push_back(
+        {Severity::kError,
+         {input.path},
+         "no entry point function '" + options.entry_point + "' in this shader",
+         {hlsl ? "--entry NAME names the HLSL entry point (default: main)"
+               : "a GLSL shader's entry point is main()"}});
+    return attempt;
+  }
   glslang::SpvOptions spv_options;
   spv_options.generateDebugInfo = true;
   spv_options.disableOptimizer = true;

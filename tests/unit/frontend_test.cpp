@@ -138,6 +138,18 @@ float4 main(float2 uv : TEXCOORD0) : SV_Target {
   EXPECT_EQ(ComplexCount(c, ComplexOp::kLog), 1);
 }
 
+TEST(Hlsl, AMissingEntryPointIsAnErrorNotAnEmptyShader) {
+  const std::string source = "float4 PSMain(float4 c : COLOR0) : SV_Target { return c * 2.0; }\n";
+  CompiledShader missing =
+      Compile({"p.hlsl", source, Stage::kFragment, SourceKind::kHlsl}, CompileOptions{});
+  EXPECT_FALSE(missing.ok);
+  ASSERT_FALSE(missing.diagnostics.empty());
+  EXPECT_EQ(missing.diagnostics[0].message, "no entry point function 'main' in this shader");
+  CompileOptions named;
+  named.entry_point = "PSMain";
+  EXPECT_TRUE(Compile({"p.hlsl", source, Stage::kFragment, SourceKind::kHlsl}, named).ok);
+}
+
 TEST(Spirv, BinaryInputGivesTheSameProfileAsItsSource) {
   CompileOptions unoptimized;
   unoptimized.optimize = false;
