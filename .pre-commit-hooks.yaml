@@ -6,7 +6,9 @@
   description: Lints changed shaders against every mobile GPU model; fails on error-level findings.
   entry: tierlint lint --quiet --fail-on error
   language: system
-  files: '\.(vert|frag|comp|geom|tesc|tese|vs|fs|cs|vsh|fsh|glsl|hlsl|spv)$'
+  # Files whose name says the stage (x.frag, x.frag.glsl, .spv). A bare .glsl is
+  # usually an include and .hlsl needs --stage / --entry: see the README to add them.
+  files: '\.(vert|frag|comp|geom|tesc|tese|vs|fs|cs|gs|vsh|fsh|csh)(\.glsl)?$|\.spv$'
   exclude: '(^|/)include/'
   pass_filenames: true
   require_serial: true

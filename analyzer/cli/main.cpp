@@ -197,7 +197,14 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
   out->fail_on = input_configs.front().fail_on;
   Result<std::vector<const GpuModel*>> selected = Error{""};
   if (from_command_line) {
-    selected = SelectModels(out->models, args.gpus, tier);
+    // "a, b": the spaces after commas are not part of the ids.
+    std::vector<std::string> ids;
+    for (std::string id : args.gpus) {
+      id.erase(0, id.find_first_not_of(" \t"));
+      id.erase(id.find_last_not_of(" \t") + 1);
+      if (!id.empty()) ids.push_back(id);
+    }
+    selected = SelectModels(out->models, ids, tier);
   } else {
     // In the configs' order (a config lists its GPUs in the order it wants them shown).
     std::vector<const GpuModel*> in_order;
@@ -733,12 +740,22 @@ int main(int argc, char** argv) {
                           "Keep shaders the compiler spilled in the cycle fit");
   calibrate_cmd->add_flag("-q,--quiet", calibrate.quiet, "No progress bar");
 
-  // `tierlint PATH...` means `tierlint lint PATH...`.
+  // A repeated option's last value wins (wrapper scripts append to a command
+  // line), as with compilers; list options keep every value.
+  for (CLI::App* sub : app.get_subcommands({}))
+    for (CLI::Option* option : sub->get_options())
+      if (option->get_type_size() == 1 && option->get_expected_max() == 1 &&
+          option->get_multi_option_policy() == CLI::MultiOptionPolicy::Throw)
+        option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+
+  // `tierlint [OPTIONS] PATH...` (no subcommand named) means `tierlint lint ...`.
   std::vector<std::string> arguments(argv, argv + argc);
-  if (arguments.size() > 1 && !arguments[1].empty() && arguments[1][0] != '-') {
-    bool is_command = false;
-    for (const CLI::App* sub : app.get_subcommands({})) is_command |= sub->check_name(arguments[1]);
-    if (!is_command) arguments.insert(arguments.begin() + 1, "lint");
+  if (arguments.size() > 1 && arguments[1] != "-h" && arguments[1] != "--help" &&
+      arguments[1] != "--version") {
+    bool names_command = false;
+    for (const CLI::App* sub : app.get_subcommands({}))
+      for (size_t i = 1; i < arguments.size(); ++i) names_command |= sub->check_name(arguments[i]);
+    if (!names_command) arguments.insert(arguments.begin() + 1, "lint");
   }
   std::vector<const char*> raw;
   for (const std::string& a : arguments) raw.push_back(a.c_str());

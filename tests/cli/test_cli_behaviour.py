@@ -119,6 +119,17 @@ os.makedirs(os.path.join(tmp, "empty"))
 rc, _, err = run("lint", os.path.join(tmp, "empty"))
 check(rc == 2 and "no shader files in this folder" in err, f"an empty folder exits 2: {err!r}")
 
+# Command-line shapes wrapper scripts produce: options before the path with no
+# subcommand (= lint), a repeated option (the last wins), spaces after commas.
+rc, out_text, err = run("--gpu", "g6x30", "-q", epsilon, "--fail-on", "never")
+check(rc == 0 and "[" in out_text and "g6x30" in out_text,
+      f"`tierlint OPTIONS PATH` lints: rc {rc} {err[:200]!r}")
+rc, _, err = run("lint", epsilon, "--tier", "low", "--fail-on", "error", "--fail-on", "never")
+check(rc == 0, f"a repeated --fail-on: the last value wins (rc {rc}, {err[:200]!r})")
+rc, report, err = run_json("analyze", epsilon, "--gpu", "g6x30, mali-400-mp", "--format", "json")
+check(rc == 0 and [m["id"] for m in report["models"]] == ["g6x30", "mali-400-mp"],
+      f"--gpu 'a, b' ignores the space after the comma: {err[:200]!r}")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
