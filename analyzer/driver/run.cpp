@@ -102,12 +102,10 @@ std::vector<AnalyzedInput> AnalyzeFileVariants(const std::string& path, const Ru
     VariantAxis axis;
     axis.origin = "config";
     axis.keywords = keywords;
-    if (!axis.keywords.empty()) axes.push_back(std::move(axis));
+    AddUserAxis(std::move(axis), &axes);
   }
-  for (const std::string& text : options.variant_axes) {
-    VariantAxis axis = ParseVariantAxis(text, "command line");
-    if (!axis.keywords.empty()) axes.push_back(std::move(axis));
-  }
+  for (const std::string& text : options.variant_axes)
+    AddUserAxis(ParseVariantAxis(text, "command line"), &axes);
   auto variants = ExpandVariants(axes, options.max_variants);
   if (!variants) {
     failed.file = path;

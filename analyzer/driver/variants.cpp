@@ -1,5 +1,6 @@
 #include "driver/variants.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace tierlint {
@@ -52,6 +53,25 @@ VariantAxis ParseVariantAxis(const std::string& text, const std::string& origin)
     if (!keyword.empty()) axis.keywords.push_back(keyword);
   }
   return axis;
+}
+
+void AddUserAxis(VariantAxis axis, std::vector<VariantAxis>* axes) {
+  if (axis.keywords.empty()) return;
+  auto has = [](const VariantAxis& a, const std::string& keyword) {
+    return std::find(a.keywords.begin(), a.keywords.end(), keyword) != a.keywords.end();
+  };
+  const bool only_none = std::all_of(axis.keywords.begin(), axis.keywords.end(),
+                                     [](const std::string& k) { return k == "_"; });
+  for (VariantAxis& existing : *axes) {
+    if (only_none) break;
+    const bool inside = std::all_of(axis.keywords.begin(), axis.keywords.end(),
+                                    [&](const std::string& k) { return has(existing, k); });
+    if (!inside) continue;
+    existing.keywords = axis.keywords;
+    existing.origin += " narrowed by the " + axis.origin;
+    return;
+  }
+  axes->push_back(std::move(axis));
 }
 
 Result<std::vector<Variant>> ExpandVariants(const std::vector<VariantAxis>& axes,

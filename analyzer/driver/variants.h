@@ -28,6 +28,13 @@ std::vector<VariantAxis> FindPragmaAxes(const std::string& source);
 // An axis from "A,B,_"; empty when the text has no keyword.
 VariantAxis ParseVariantAxis(const std::string& text, const std::string& origin);
 
+// Adds a user axis (--variant, the config's "variants"). An axis whose keywords
+// all belong to one axis already there narrows that axis to them (`--variant A1`
+// on `#pragma multi_compile _ A1 A2` builds only A1; `_,A2` builds none and A2):
+// keywords of one axis exclude each other, so adding them as a second axis would
+// make variants like A1+A2 that never exist. Any other axis is a new one.
+void AddUserAxis(VariantAxis axis, std::vector<VariantAxis>* axes);
+
 // The product of the axes in declaration order; an error saying how many there
 // would be and how to narrow them when they exceed `max_variants`.
 Result<std::vector<Variant>> ExpandVariants(const std::vector<VariantAxis>& axes,

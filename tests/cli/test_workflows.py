@@ -48,6 +48,13 @@ check(heavy["profile"]["longest"]["alu"]["by_op"]["log"] == 1, "the HEAVY varian
 # --variant adds an axis; the cap is a clear error.
 rc, report, _ = run_json("analyze", shader, "--variant", "X,Y,_", "--format", "json", "--no-cache")
 check(len(report["inputs"]) == 12, f"--variant multiplies the axes: {len(report['inputs'])}")
+# A --variant of keywords an axis already has narrows that axis (they exclude each other).
+rc, report, _ = run_json("analyze", shader, "--variant", "HEAVY", "--format", "json", "--no-cache")
+names = [e["variant"]["name"] for e in report["inputs"]]
+check(names == ["HEAVY", "HEAVY+UNUSED_B"], f"--variant HEAVY narrows its pragma's axis: {names}")
+rc, report, _ = run_json("analyze", shader, "--variant", "_", "--variant", "_", "--format", "json",
+                         "--no-cache")
+check(len(report["inputs"]) == 4, "an axis of only '_' changes nothing")
 rc, _, err = run("analyze", shader, "--max-variants", "3", "--no-cache")
 check(rc == 2 and "4 variants" in err and "--max-variants 3" in err,
       f"the cap says how many and how to narrow: {err.strip()}")
