@@ -348,6 +348,9 @@ int RunReport(const CommonArgs& args, const std::string& out_dir) {
   if (!WriteOutput(out_dir + "/index.json",
                    index.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"))
     return kExitBadInput;
+  // Said even with --quiet: the folder is made where the user may not expect it.
+  std::cerr << "tierlint: wrote " << report["models"].size() << " model reports and index.json to "
+            << out_dir << "/\n";
   return result.bad_input ? kExitBadInput : kExitOk;
 }
 
@@ -368,6 +371,7 @@ int RunReportHtml(const CommonArgs& args, const std::string& out_dir) {
     std::cerr << out_dir << ": error: cannot write report.html\n";
     return kExitBadInput;
   }
+  std::cerr << "tierlint: wrote " << out_dir << "/report.html\n";
   return result.bad_input ? kExitBadInput : kExitOk;
 }
 
@@ -621,7 +625,7 @@ int main(int argc, char** argv) {
   CLI::App* report_cmd =
       app.add_subcommand("report", "Write one JSON report per GPU model, plus index.json");
   AddCommonOptions(report_cmd, &report);
-  report_cmd->add_option("--out", report_out, "Output folder");
+  report_cmd->add_option("--out", report_out, "Output folder (default: tierlint-report)");
   std::string report_format = "json";
   report_cmd
       ->add_option("--format", report_format,

@@ -150,8 +150,9 @@ check(all(m["tier"] == "low" for m in report["models"]) and report["models"], "-
 
 # report writes one file per model plus index.json.
 out = os.path.join(tmp, "out")
-rc, _, _ = run("report", "shaders/brdf", "--out", out)
+rc, _, err = run("report", "shaders/brdf", "--out", out, "-q")
 check(rc == 0, f"report exits 0 (got {rc})")
+check(f"wrote 18 model reports and index.json to {out}/" in err, f"report says where: {err!r}")
 files = set(os.listdir(out))
 check("index.json" in files, "report writes index.json")
 check(all(f"{m}.json" in files for m in ids), "report writes a file per model")
