@@ -77,7 +77,8 @@ std::string RenderFindings(const Json& report, bool color) {
     if (input.at("status") != "ok") ++failed;
     if (!input.contains("gpus")) continue;
     for (const Json& g : input.at("gpus")) {
-      if (g.at("budget").is_null()) continue;
+      // A GPU that cannot run the shader has no frame share worth naming.
+      if (g.at("budget").is_null() || !g.value("unsupported", Json(nullptr)).is_null()) continue;
       const double share = g.at("budget").at("frame_share").get<double>();
       auto& worst = worst_by_tier[g.at("tier").get<std::string>()];
       std::string label = input.at("file").get<std::string>();

@@ -130,6 +130,12 @@ rc, report, err = run_json("analyze", epsilon, "--gpu", "g6x30, mali-400-mp", "-
 check(rc == 0 and [m["id"] for m in report["models"]] == ["g6x30", "mali-400-mp"],
       f"--gpu 'a, b' ignores the space after the comma: {err[:200]!r}")
 
+# The summary's worst variant per tier is never on a GPU that cannot run it
+# (proposed.frag is ES 3.00: no low-tier GPU runs it).
+rc, out_text, _ = run("lint", "shaders/brdf/proposed.frag", "--fail-on", "never")
+check("worst low-tier" not in out_text and "worst high-tier variant" in out_text,
+      f"the summary skips GPUs that cannot run the shader: {out_text[-400:]!r}")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
