@@ -35,6 +35,7 @@ constexpr int kExitBadInput = 2;
 // Options shared by the subcommands that analyze shaders.
 struct CommonArgs {
   std::vector<std::string> paths;
+  std::vector<std::string> excludes;
   std::vector<std::string> defines;
   std::vector<std::string> include_dirs;
   std::string stage;
@@ -63,6 +64,9 @@ CLI::Option* OneValueEach(CLI::Option* option) { return option->allow_extra_args
 
 void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_option("paths", args->paths, "Shader files or directories")->required();
+  OneValueEach(
+      cmd->add_option("--exclude", args->excludes,
+                      "Leave out files whose path or folder matches this glob; repeatable"));
   OneValueEach(cmd->add_option("-D,--define", args->defines, "NAME[=VALUE] for every input"));
   OneValueEach(
       cmd->add_option("-I,--include-dir", args->include_dirs, "Folder searched by #include"));
@@ -176,7 +180,7 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
   } else {
     std::vector<Diagnostic> ignored;  // Run() reports missing paths
     std::vector<std::string> seen;    // config paths; "" = an input without one
-    for (const std::string& file : CollectInputs(args.paths, &ignored)) {
+    for (const std::string& file : CollectInputs(args.paths, &ignored, args.excludes)) {
       const std::string path = FindConfigFor(file).value_or("");
       if (std::find(seen.begin(), seen.end(), path) != seen.end()) continue;
       seen.push_back(path);
@@ -235,6 +239,7 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
   out->selected = std::move(selected.value());
   RunOptions& o = out->options;
   o.paths = args.paths;
+  o.excludes = args.excludes;
   o.jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   // Created before Run() starts threads; compile crashes and hangs stay in it.
   IsolationOptions isolation;

@@ -1,5 +1,7 @@
 #include "driver/inputs.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -38,8 +40,27 @@ std::string NormalInputPath(const fs::path& path) {
   return path.lexically_normal().string();
 }
 
+// As in .gitignore: a pattern with no '/' matches any one name in the path
+// ("third_party", "*.spv"); one with a '/' matches the path or one of its
+// leading folders ("shaders/gen", "*/generated/*").
+bool Excluded(const std::string& file, const std::vector<std::string>& excludes) {
+  for (const std::string& pattern : excludes) {
+    const bool by_name = pattern.find('/') == std::string::npos;
+    for (std::string part = file; !part.empty();) {
+      const auto slash = part.find_last_of('/');
+      const std::string candidate =
+          by_name && slash != std::string::npos ? part.substr(slash + 1) : part;
+      if (fnmatch(pattern.c_str(), candidate.c_str(), 0) == 0) return true;
+      if (slash == std::string::npos || slash == 0) break;
+      part.resize(slash);
+    }
+  }
+  return false;
+}
+
 std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
-                                       std::vector<Diagnostic>* diagnostics) {
+                                       std::vector<Diagnostic>* diagnostics,
+                                       const std::vector<std::string>& excludes) {
   std::vector<std::string> out;
   for (const std::string& path : paths) {
     std::error_code ec;
@@ -53,7 +74,16 @@ std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
       }
       // A folder with no shaders is a wrong path in CI more often than not: an
       // error, not a green run over nothing.
-      if (found.empty())
+      const size_t shaders = found.size();
+      found.erase(std::remove_if(found.begin(), found.end(),
+                                 [&](const std::string& f) { return Excluded(f, excludes); }),
+                  found.end());
+      if (found.empty() && shaders > 0)
+        diagnostics->push_back({Severity::kWarning,
+                                {path},
+                                "--exclude leaves out all " + std::to_string(shaders) +
+                                    " shader files of this folder"});
+      else if (found.empty())
         diagnostics->push_back(
             {Severity::kError,
              {path},
@@ -62,7 +92,7 @@ std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
       std::sort(found.begin(), found.end());
       out.insert(out.end(), found.begin(), found.end());
     } else if (fs::exists(path, ec)) {
-      out.push_back(NormalInputPath(path));
+      if (!Excluded(NormalInputPath(path), excludes)) out.push_back(NormalInputPath(path));
     } else {
       diagnostics->push_back({Severity::kError, {path}, "no such file or directory"});
     }

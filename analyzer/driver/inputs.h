@@ -40,9 +40,13 @@ struct AnalyzedInput {
 };
 
 // Expands directories (sorted, shader files only) and keeps files as given.
-// Paths that do not exist become diagnostics.
+// Paths that do not exist become diagnostics. A file is left out when an
+// `excludes` glob matches it as in .gitignore: a pattern without '/' matches
+// any name in the path (`third_party`, `*_gen.frag`), one with '/' the path or
+// a leading folder of it (`shaders/gen`, `*/generated/*`).
 std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
-                                       std::vector<Diagnostic>* diagnostics);
+                                       std::vector<Diagnostic>* diagnostics,
+                                       const std::vector<std::string>& excludes = {});
 
 AnalyzedInput AnalyzeInput(const std::string& path, const InputOptions& options);
 

@@ -404,7 +404,8 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
 RunResult Run(const RunOptions& options, const ModelSet& models,
               const std::vector<const GpuModel*>& selected) {
   RunResult result;
-  std::vector<std::string> files = CollectInputs(options.paths, &result.diagnostics);
+  std::vector<std::string> files =
+      CollectInputs(options.paths, &result.diagnostics, options.excludes);
   result.bad_input = HasErrors(result.diagnostics);
 
   // The baseline's score per model, for "% of baseline" (the seed's table).

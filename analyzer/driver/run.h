@@ -17,6 +17,7 @@ namespace tierlint {
 
 struct RunOptions {
   std::vector<std::string> paths;
+  std::vector<std::string> excludes;  // --exclude globs (driver/inputs.h)
   InputOptions input;
   std::vector<std::string> gpu_ids;       // empty: every model
   std::optional<Tier> tier;               // only models of this tier

@@ -136,6 +136,15 @@ rc, out_text, _ = run("lint", "shaders/brdf/proposed.frag", "--fail-on", "never"
 check("worst low-tier" not in out_text and "worst high-tier variant" in out_text,
       f"the summary skips GPUs that cannot run the shader: {out_text[-400:]!r}")
 
+# --exclude as in .gitignore: a bare name matches any name in the path, a pattern
+# with '/' the path or a leading folder; explicitly named files are excluded too.
+rc, report, _ = run_json("analyze", "shaders", epsilon, "--exclude", "*.vert", "--exclude", "brdf",
+                         "--exclude", "shaders/cube_lod", "--exclude", "*1e5*", "--format", "json")
+check(rc == 0 and sorted({e["file"] for e in report["inputs"]}) ==
+      ["shaders/fp16/epsilon_1e4.frag", "shaders/fp16/ggx_clamped_mediump.frag",
+       "shaders/fp16/ggx_unclamped_mediump.frag"],
+      f"--exclude leaves out matching files: {sorted({e['file'] for e in report['inputs']})}")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
