@@ -477,6 +477,9 @@ int RunRender(const std::string& path, const std::string& format, const std::str
     std::cerr << report.error() << "\n";
     return kExitBadInput;
   }
+  // As the run that saved the report: its diagnostics on stderr, exit 2 when an
+  // input failed (a CI step that renders the artifact fails as the run did).
+  PrintDiagnostics(ReportDiagnostics(*report));
   std::string text;
   if (format == "sarif")
     text = ToSarif(*report).dump(2) + "\n";
@@ -484,7 +487,8 @@ int RunRender(const std::string& path, const std::string& format, const std::str
     text = RenderMatrix(*report);
   else
     text = RenderFindings(*report, UseColor(color));
-  return WriteOutput(output, text) ? kExitOk : kExitBadInput;
+  if (!WriteOutput(output, text)) return kExitBadInput;
+  return ReportHasFailures(*report) ? kExitBadInput : kExitOk;
 }
 
 int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,

@@ -38,4 +38,10 @@ bool HasErrors(const std::vector<Diagnostic>& diagnostics) {
   });
 }
 
+bool SameDiagnostic(const Diagnostic& a, const Diagnostic& b) {
+  return a.severity == b.severity && a.location.file == b.location.file &&
+         a.location.line == b.location.line && a.location.column == b.location.column &&
+         a.message == b.message && a.notes == b.notes;
+}
+
 }  // namespace tierlint

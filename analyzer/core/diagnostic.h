@@ -41,4 +41,7 @@ std::string FormatDiagnostic(const Diagnostic& diagnostic);
 
 bool HasErrors(const std::vector<Diagnostic>& diagnostics);
 
+// Same severity, place, message and notes: the one a user would see twice.
+bool SameDiagnostic(const Diagnostic& a, const Diagnostic& b);
+
 }  // namespace tierlint

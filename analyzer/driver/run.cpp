@@ -182,17 +182,7 @@ FileResult FileResultFromJson(const Json& j) {
     r.findings.emplace_back(FindingFromJson(f.at("finding")), f.at("file").get<std::string>(),
                             f.at("variant").get<std::string>());
   for (const Json& s : j.at("suppressions")) r.suppressions.push_back(SuppressionFromJson(s));
-  for (const Json& d : j.at("diagnostics")) {
-    Diagnostic diagnostic;
-    diagnostic.severity = d.at("severity") == "warning" ? Severity::kWarning
-                          : d.at("severity") == "note"  ? Severity::kNote
-                                                        : Severity::kError;
-    diagnostic.location = {d.at("file").get<std::string>(), d.at("line").get<int>(),
-                           d.at("column").get<int>()};
-    diagnostic.message = d.at("message").get<std::string>();
-    if (d.contains("notes")) diagnostic.notes = d.at("notes").get<std::vector<std::string>>();
-    r.diagnostics.push_back(std::move(diagnostic));
-  }
+  for (const Json& d : j.at("diagnostics")) r.diagnostics.push_back(DiagnosticFromJson(d));
   r.bad_input = j.at("bad_input").get<bool>();
   for (const Json& i : j.at("included"))
     r.included.emplace_back(i.at(0).get<std::string>(), i.at(1).get<std::string>());
@@ -237,24 +227,6 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
     j["baseline"] = HashHex(ReadBytes(options.baseline_file, &ok)) + options.baseline_file;
   }
   return j.dump();
-}
-
-bool SameDiagnostic(const Diagnostic& a, const Diagnostic& b) {
-  return a.severity == b.severity && a.location.file == b.location.file &&
-         a.location.line == b.location.line && a.location.column == b.location.column &&
-         a.message == b.message && a.notes == b.notes;
-}
-
-// "in variant FAST (1 of 4)": a diagnostic that only some variants of a file
-// give names them, so the user knows which keywords to set to reproduce it.
-std::string VariantsNote(const std::vector<std::string>& names, size_t variant_count) {
-  std::string list;
-  for (const std::string& name : names) {
-    if (!list.empty()) list += ", ";
-    list += name.empty() ? "the one without keywords" : name;
-  }
-  return std::string(names.size() == 1 ? "in variant " : "in variants ") + list + " (" +
-         std::to_string(names.size()) + " of " + std::to_string(variant_count) + ")";
 }
 
 FileResult ProcessFile(const std::string& file, size_t file_index, const RunOptions& options,
@@ -463,6 +435,9 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   if (!options.baseline_file.empty()) report["baseline"] = options.baseline_file;
   if (options.shard_count > 1)
     report["shard"] = {{"index", options.shard_index + 1}, {"count", options.shard_count}};
+  // What the run itself said (a missing input, a bad config, a bad baseline): a
+  // saved report must tell a later `render` or SARIF consumer that it failed.
+  if (!result.diagnostics.empty()) report["diagnostics"] = DiagnosticsJson(result.diagnostics);
   Json inputs = Json::array();
   FindingSet findings;
   std::vector<Suppression> suppressions;

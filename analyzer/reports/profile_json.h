@@ -14,5 +14,7 @@ Json LanguageToJson(const LanguageInfo& language);
 // FP16 hazards with the models on which the value really runs at FP16.
 Json HazardsToJson(ShaderAnalysis& analysis, const std::vector<const GpuModel*>& models);
 Json DiagnosticToJson(const Diagnostic& diagnostic);
+// The inverse of DiagnosticToJson (throws on a malformed object).
+Diagnostic DiagnosticFromJson(const Json& json);
 
 }  // namespace tierlint

@@ -10,6 +10,8 @@
 #include <tuple>
 
 #include "driver/lint.h"
+#include "driver/variants.h"
+#include "reports/profile_json.h"
 
 namespace tierlint {
 
@@ -27,6 +29,63 @@ Result<Json> ReadReport(const std::string& path) {
   }
 }
 
+namespace {
+
+// A saved report may have been edited by hand: a malformed diagnostic is
+// skipped rather than thrown across the library's boundary.
+std::vector<Diagnostic> DiagnosticsOf(const Json& list) {
+  std::vector<Diagnostic> out;
+  if (!list.is_array()) return out;
+  for (const Json& d : list) {
+    try {
+      out.push_back(DiagnosticFromJson(d));
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Diagnostic> ReportDiagnostics(const Json& report) {
+  std::vector<Diagnostic> out = DiagnosticsOf(report.value("diagnostics", Json::array()));
+  const Json inputs = report.value("inputs", Json::array());
+  for (size_t begin = 0; begin < inputs.size();) {
+    // One file's variants are consecutive entries.
+    size_t end = begin + 1;
+    while (end < inputs.size() &&
+           inputs[end].value("file_index", 0) == inputs[begin].value("file_index", 0) &&
+           inputs[end].value("file", "") == inputs[begin].value("file", ""))
+      ++end;
+    std::vector<std::pair<Diagnostic, std::vector<std::string>>> once;
+    for (size_t i = begin; i < end; ++i) {
+      const std::string variant = inputs[i].value("variant", Json::object()).value("name", "");
+      for (Diagnostic& diagnostic : DiagnosticsOf(inputs[i].value("diagnostics", Json::array()))) {
+        auto same = std::find_if(once.begin(), once.end(), [&](const auto& seen) {
+          return SameDiagnostic(seen.first, diagnostic);
+        });
+        if (same == once.end())
+          once.push_back({std::move(diagnostic), {variant}});
+        else if (same->second.back() != variant)
+          same->second.push_back(variant);
+      }
+    }
+    for (auto& [diagnostic, variants] : once) {
+      if (variants.size() < end - begin)
+        diagnostic.notes.push_back(VariantsNote(variants, end - begin));
+      out.push_back(std::move(diagnostic));
+    }
+    begin = end;
+  }
+  return out;
+}
+
+bool ReportHasFailures(const Json& report) {
+  for (const Json& input : report.value("inputs", Json::array()))
+    if (input.value("status", "ok") != "ok") return true;
+  return HasErrors(DiagnosticsOf(report.value("diagnostics", Json::array())));
+}
+
 Result<Json> MergeReports(const std::vector<Json>& shards) {
   if (shards.empty()) return Error{"merge needs at least one report"};
   const Json& first = shards.front();
@@ -36,6 +95,14 @@ Result<Json> MergeReports(const std::vector<Json>& shards) {
   merged["models"] = first["models"];
   if (first.contains("baseline")) merged["baseline"] = first["baseline"];
   std::vector<Json> inputs;
+  // Every shard gives the run's own diagnostics (a missing input, a bad config):
+  // once each, in the order an unsharded run gives them.
+  Json diagnostics = Json::array();
+  for (const Json& shard : shards)
+    for (const Json& d : shard.value("diagnostics", Json::array()))
+      if (std::find(diagnostics.begin(), diagnostics.end(), d) == diagnostics.end())
+        diagnostics.push_back(d);
+  if (!diagnostics.empty()) merged["diagnostics"] = diagnostics;
   bool any_findings = false;
   FindingSet findings;
   std::vector<std::string> model_order;

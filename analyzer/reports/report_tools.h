@@ -6,12 +6,22 @@
 #include <string>
 #include <vector>
 
+#include "core/diagnostic.h"
 #include "core/result.h"
 #include "reports/json_util.h"
 
 namespace tierlint {
 
 Result<Json> ReadReport(const std::string& path);
+
+// The diagnostics the run that made `report` printed, in its order: the run's
+// own, then each file's, given once per file with a note naming the variants
+// when only some of them gave it.
+std::vector<Diagnostic> ReportDiagnostics(const Json& report);
+
+// True when the run that made `report` exited 2: an input failed, or the run
+// itself reported an error (a missing input, a bad config).
+bool ReportHasFailures(const Json& report);
 
 // Byte-identical to the unsharded run when the shards cover its files once.
 Result<Json> MergeReports(const std::vector<Json>& shards);

@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "reports/report_tools.h"
 #include "rules/rule.h"
 
 namespace tierlint {
@@ -11,6 +12,42 @@ std::string Level(const std::string& severity) {
   if (severity == "error") return "error";
   if (severity == "warning") return "warning";
   return "note";
+}
+
+// Results and notifications point at files the same way: the path as the
+// report has it, relative to the checkout (%SRCROOT%) where it is relative.
+Json PhysicalLocation(const std::string& file, int line, int column) {
+  Json location = {{"artifactLocation", {{"uri", file}, {"uriBaseId", "%SRCROOT%"}}}};
+  if (line > 0) {
+    Json region = {{"startLine", line}};
+    if (column > 0) region["startColumn"] = column;
+    location["region"] = region;
+  }
+  return location;
+}
+
+// invocations[0]: whether every input was analyzed, and what the run printed on
+// stderr (compile errors, missing files). Without it a run whose shaders do not
+// compile has no results and code scanning shows it green.
+Json Invocation(const Json& report) {
+  Json notifications = Json::array();
+  for (const Diagnostic& d : ReportDiagnostics(report)) {
+    std::string text = d.message;
+    for (const std::string& note : d.notes) text += "\n" + note;
+    Json notification;
+    notification["level"] =
+        d.severity == Severity::kFatal ? "error" : Level(SeverityName(d.severity));
+    notification["message"] = {{"text", text}};
+    if (!d.location.file.empty())
+      notification["locations"] =
+          Json::array({{{"physicalLocation",
+                         PhysicalLocation(d.location.file, d.location.line, d.location.column)}}});
+    notifications.push_back(notification);
+  }
+  Json invocation;
+  invocation["executionSuccessful"] = !ReportHasFailures(report);
+  if (!notifications.empty()) invocation["toolExecutionNotifications"] = notifications;
+  return invocation;
 }
 
 }  // namespace
@@ -36,18 +73,16 @@ Json ToSarif(const Json& report) {
     const std::string rule = f.at("rule").get<std::string>();
     std::string text = f.at("message").get<std::string>();
     for (const Json& note : f.at("notes")) text += "\n" + note.get<std::string>();
-    Json region = {{"startLine", std::max(1, f.at("line").get<int>())}};
-    if (f.at("column").get<int>() > 0) region["startColumn"] = f.at("column").get<int>();
     Json result;
     result["ruleId"] = rule;
     if (rule_index.count(rule)) result["ruleIndex"] = rule_index[rule];
     result["level"] = Level(f.at("severity").get<std::string>());
     result["message"] = {{"text", text}};
+    // A finding always has a line (1 for the whole file): code scanning wants a region.
     result["locations"] =
-        Json::array({{{"physicalLocation",
-                       {{"artifactLocation",
-                         {{"uri", f.at("file").get<std::string>()}, {"uriBaseId", "%SRCROOT%"}}},
-                        {"region", region}}}}});
+        Json::array({{{"physicalLocation", PhysicalLocation(f.at("file").get<std::string>(),
+                                                            std::max(1, f.at("line").get<int>()),
+                                                            f.at("column").get<int>())}}});
     result["partialFingerprints"] = {{"tierlintFingerprint/v1", f.at("fingerprint")}};
     result["properties"] = {{"models", f.at("models")}, {"variants", f.at("variants")}};
     results.push_back(result);
@@ -58,6 +93,7 @@ Json ToSarif(const Json& report) {
                    {"version", report.at("tool").at("version")},
                    {"semanticVersion", report.at("tool").at("version")},
                    {"rules", rules}}}};
+  run["invocations"] = Json::array({Invocation(report)});
   run["results"] = results;
   run["columnKind"] = "utf16CodeUnits";
   Json sarif;

@@ -56,6 +56,22 @@ check(rc == 2 and err.count("'everywhere'") == 1 and "(2 of 2)" not in err,
 check(err.count("'fast_only'") == 1 and "in variant FAST (1 of 2)" in err,
       f"an error only one variant gives names that variant: {err!r}")
 
+# A saved report with a failed input renders as the run did: exit 2 and the
+# same diagnostics on stderr (a CI step that renders the artifact must fail too).
+saved = os.path.join(tmp, "failed.json")
+missing = os.path.join(tmp, "missing.frag")
+rc, _, run_err = run("lint", everywhere, fast_only, good, missing, "--gpu", "mali-400-mp",
+                     "--format", "json", "--fail-on", "never", "--no-cache", "-o", saved)
+check(rc == 2, f"lint with failed inputs exits 2 (got {rc})")
+for fmt in ("text", "matrix", "sarif"):
+    rc, _, err = run("render", saved, "--format", fmt)
+    check(rc == 2, f"render --format {fmt} of a report with a failed input exits 2 (got {rc})")
+    check(err == run_err, f"render --format {fmt} prints the run's diagnostics:\n{err}\nwanted:\n{run_err}")
+clean = os.path.join(tmp, "clean.json")
+run("lint", good, "--format", "json", "--fail-on", "never", "-o", clean, check_rc=0)
+rc, _, err = run("render", clean)
+check(rc == 0 and err == "", f"render of a clean report exits 0 quietly (got {rc}: {err!r})")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")

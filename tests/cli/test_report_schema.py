@@ -2,7 +2,7 @@
 docs/schema/report.schema.json, and the SARIF against the official SARIF 2.1.0 schema."""
 import os
 
-from cli_util import SHARED, SOURCE, check, finish, run_json, validator
+from cli_util import SHARED, SOURCE, check, finish, run, run_json, temp_dir, validator
 
 report_validator = validator(os.path.join(SOURCE, "docs/schema/report.schema.json"))
 
@@ -49,6 +49,22 @@ for name, lint_report in fingerprint_sets:
     dupes = sorted({p for p in prints if prints.count(p) > 1})
     check(not dupes, f"fingerprints are unique on {name} ({len(prints)} findings; shared: {dupes[:3]})")
 
+# A run with a missing input and a failed one: the run's own diagnostics are in
+# the report too (render and SARIF read them from it), and it still validates.
+failing_dir = temp_dir()
+with open(os.path.join(failing_dir, "bad.frag"), "w") as f:
+    f.write("#version 100\nvoid main() { gl_FragColor = vec4(x); }\n")
+rc, failed_report, _ = run_json("lint", os.path.join(failing_dir, "bad.frag"),
+                                os.path.join(failing_dir, "missing.frag"), "--format", "json",
+                                "--no-cache")
+errors = list(report_validator.iter_errors(failed_report))
+for e in errors[:10]:
+    print("schema:", list(e.path), e.message[:200])
+check(rc == 2 and not errors, f"a report with failed inputs matches the report schema (exit {rc})")
+check([d["file"] for d in failed_report.get("diagnostics", [])] ==
+      [os.path.join(failing_dir, "missing.frag")],
+      f"the missing input is in the report's diagnostics: {failed_report.get('diagnostics')}")
+
 sarif_schema = os.path.join(SHARED, "schemas", "sarif-schema-2.1.0.json")
 if os.path.exists(sarif_schema):
     rc, sarif, _ = run_json("lint", "shaders", "--format", "sarif", "--fail-on", "never")
@@ -61,6 +77,43 @@ if os.path.exists(sarif_schema):
     check(all("partialFingerprints" in r for r in results), "every result has partialFingerprints")
     rules = [r["id"] for r in sarif["runs"][0]["tool"]["driver"]["rules"]]
     check(all(r["ruleId"] in rules for r in results), "every result's rule is described")
+    # A shader that fails to compile is a failed run in code scanning, not a
+    # green one: invocations[0] says so and carries the compiler's message.
+    tmp = temp_dir()
+    broken = os.path.join(tmp, "broken.frag")
+    with open(broken, "w") as f:
+        f.write("#version 300 es\nprecision mediump float;\nout vec4 o;\n"
+                "void main() { o = vec4(undefined_thing); }\n")
+    good = os.path.join(SOURCE, "shaders/brdf/old_school_blinn_phong.frag")
+    rc, sarif, _ = run_json("lint", broken, good, "--format", "sarif", "--fail-on", "never", "--no-cache")
+    check(rc == 2, f"a compile error exits 2 with --format sarif (got {rc})")
+    errors = list(validator(sarif_schema).iter_errors(sarif))
+    for e in errors[:10]:
+        print("sarif:", list(e.path), e.message[:200])
+    check(not errors, "SARIF with a failed input validates against the SARIF 2.1.0 schema")
+    invocations = sarif["runs"][0].get("invocations", [])
+    check(len(invocations) == 1 and invocations[0].get("executionSuccessful") is False,
+          f"a failed input makes executionSuccessful false: {invocations}")
+    notes = invocations[0].get("toolExecutionNotifications", []) if invocations else []
+    check(len(notes) == 1, f"one notification per input diagnostic: {notes}")
+    if notes:
+        n = notes[0]
+        loc = n["locations"][0]["physicalLocation"]
+        check(n["level"] == "error" and "undefined_thing" in n["message"]["text"],
+              f"the notification is the compiler's error: {n}")
+        check(loc["artifactLocation"] == {"uri": broken, "uriBaseId": "%SRCROOT%"} and
+              loc["region"] == {"startLine": 4, "startColumn": 24},
+              f"the notification points at the file, line and column as results do: {loc}")
+    # The same SARIF from the saved JSON report (the CI artifact path).
+    saved = os.path.join(tmp, "failed.json")
+    run("lint", broken, good, "--format", "json", "--fail-on", "never", "--no-cache", "-o", saved)
+    rc, rendered, _ = run_json("render", saved, "--format", "sarif")
+    check(rendered == sarif, "render --format sarif of the saved report equals lint --format sarif")
+    rc, sarif, _ = run_json("lint", good, "--format", "sarif", "--fail-on", "never")
+    invocations = sarif["runs"][0].get("invocations", [])
+    check(len(invocations) == 1 and invocations[0].get("executionSuccessful") is True and
+          not invocations[0].get("toolExecutionNotifications"),
+          f"a clean run is a successful invocation without notifications: {invocations}")
 else:
     print("skipped SARIF schema check: no ../shared/schemas")
 
