@@ -450,7 +450,8 @@ int RunConfigDump(const std::string& config_path, const std::string& for_path) {
   return kExitOk;
 }
 
-int RunMerge(const std::vector<std::string>& paths, const std::string& output) {
+int RunMerge(const std::vector<std::string>& paths, const std::string& output,
+             const MergeOptions& options) {
   std::vector<Json> reports;
   for (const std::string& path : paths) {
     auto report = ReadReport(path);
@@ -460,11 +461,13 @@ int RunMerge(const std::vector<std::string>& paths, const std::string& output) {
     }
     reports.push_back(std::move(report.value()));
   }
-  auto merged = MergeReports(reports);
+  std::vector<std::string> warnings;
+  auto merged = MergeReports(reports, paths, options, &warnings);
   if (!merged) {
     std::cerr << "tierlint: error: " << merged.error() << "\n";
     return kExitBadInput;
   }
+  for (const std::string& w : warnings) std::cerr << "tierlint: warning: " << w << "\n";
   return WriteOutput(output, merged->dump(2, ' ', false, Json::error_handler_t::replace) + "\n")
              ? kExitOk
              : kExitBadInput;
@@ -640,6 +643,9 @@ int main(int argc, char** argv) {
   CLI::App* merge_cmd = app.add_subcommand("merge", "Combine --shard reports into one report");
   merge_cmd->add_option("reports", merge_paths, "JSON reports of the shards")->required();
   merge_cmd->add_option("-o,--output", merge_output, "Write the merged report to FILE");
+  MergeOptions merge_options;
+  merge_cmd->add_flag("--allow-missing-shards", merge_options.allow_missing_shards,
+                      "Merge the shards given even when some of the N are missing (a warning)");
 
   std::string render_path, render_format = "text", render_output, render_color = "auto";
   CLI::App* render_cmd = app.add_subcommand(
@@ -742,7 +748,7 @@ int main(int argc, char** argv) {
   }
   if (*models_cmd) return RunModels(models_dir, models_format);
   if (*lint_cmd) return RunLint(lint, lint_args);
-  if (*merge_cmd) return RunMerge(merge_paths, merge_output);
+  if (*merge_cmd) return RunMerge(merge_paths, merge_output, merge_options);
   if (*render_cmd) return RunRender(render_path, render_format, render_output, render_color);
   if (*diff_cmd) return RunDiff(diff_old, diff_new, diff_format, diff_fail_above);
   if (*calibrate_cmd) return RunCalibrate(calibrate);

@@ -433,8 +433,17 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   }
   report["models"] = model_list;
   if (!options.baseline_file.empty()) report["baseline"] = options.baseline_file;
-  if (options.shard_count > 1)
-    report["shard"] = {{"index", options.shard_index + 1}, {"count", options.shard_count}};
+  if (options.shard_count > 1) {
+    // What makes shards parts of one run: the options and the inputs (not the
+    // build, which may differ between CI machines). merge refuses mixed runs.
+    Json run_key = Json::parse(fingerprint);
+    run_key.erase("build");
+    run_key["files"] = files;
+    run_key["configs"] = config_text;
+    report["shard"] = {{"index", options.shard_index + 1},
+                       {"count", options.shard_count},
+                       {"run", HashHex(run_key.dump())}};
+  }
   // What the run itself said (a missing input, a bad config, a bad baseline): a
   // saved report must tell a later `render` or SARIF consumer that it failed.
   if (!result.diagnostics.empty()) report["diagnostics"] = DiagnosticsJson(result.diagnostics);

@@ -86,8 +86,82 @@ bool ReportHasFailures(const Json& report) {
   return HasErrors(DiagnosticsOf(report.value("diagnostics", Json::array())));
 }
 
-Result<Json> MergeReports(const std::vector<Json>& shards) {
+namespace {
+
+std::string ShardName(const Json& shard) {
+  return std::to_string(shard.value("index", 0)) + "/" + std::to_string(shard.value("count", 0));
+}
+
+// Whether `reports` are the shards of one run; an error naming the files if not.
+Result<bool> CheckShardSet(const std::vector<Json>& reports, const std::vector<std::string>& names,
+                           const MergeOptions& options, std::vector<std::string>* warnings) {
+  auto name = [&](size_t i) {
+    return i < names.size() ? names[i] : "report " + std::to_string(i + 1);
+  };
+  const Json& first = reports.front();
+  for (size_t i = 1; i < reports.size(); ++i) {
+    const Json& r = reports[i];
+    if (r.value("tool", Json()) != first.value("tool", Json()))
+      return Error{name(i) + " and " + name(0) + " were made by different tool versions"};
+    if (r.value("models", Json()) != first.value("models", Json()))
+      return Error{name(i) + " and " + name(0) + " were made with different GPU models"};
+    if (r.value("baseline", Json()) != first.value("baseline", Json()))
+      return Error{name(i) + " and " + name(0) + " were made with different --baseline shaders"};
+  }
+  // Reports made without --shard (or with --shard 1/1) are whole runs: one
+  // merges to itself, two would count their shared inputs twice.
+  std::vector<size_t> sharded, whole;
+  for (size_t i = 0; i < reports.size(); ++i)
+    (reports[i].contains("shard") ? sharded : whole).push_back(i);
+  if (!whole.empty() && !sharded.empty())
+    return Error{name(whole.front()) + " was made without --shard but " + name(sharded.front()) +
+                 " is shard " + ShardName(reports[sharded.front()]["shard"]) +
+                 ": merge combines the --shard K/N reports of one run"};
+  if (whole.size() > 1)
+    return Error{name(whole[0]) + " and " + name(whole[1]) +
+                 " were made without --shard: merge combines the --shard K/N reports of one run"};
+  if (sharded.empty()) return true;
+  const Json& shard0 = first["shard"];
+  const int count = shard0.value("count", 0);
+  std::map<int, size_t> by_index;
+  for (size_t i = 0; i < reports.size(); ++i) {
+    const Json& shard = reports[i]["shard"];
+    if (shard.value("count", 0) != count)
+      return Error{name(i) + " is shard " + ShardName(shard) + " but " + name(0) + " is shard " +
+                   ShardName(shard0) + ": the shards of one run have the same N"};
+    if (shard.value("run", "") != shard0.value("run", ""))
+      return Error{name(i) + " and " + name(0) +
+                   " were made with different options or inputs (paths, -D, -I, --variant, "
+                   "--config, lint or analyze...): they are not shards of one run"};
+    auto [it, inserted] = by_index.emplace(shard.value("index", 0), i);
+    if (!inserted)
+      return Error{name(it->second) + " and " + name(i) + " are both shard " + ShardName(shard) +
+                   (name(it->second) == name(i) ? " (the same file given twice)" : "")};
+  }
+  std::string missing;
+  int missing_count = 0;
+  for (int k = 1; k <= count; ++k)
+    if (!by_index.count(k)) {
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(count);
+      ++missing_count;
+    }
+  if (missing_count > 0) {
+    const std::string what = (missing_count == 1 ? "shard " : "shards ") + missing + " missing";
+    if (!options.allow_missing_shards)
+      return Error{what + " (" + std::to_string(by_index.size()) + " of " + std::to_string(count) +
+                   " given); pass --allow-missing-shards to merge the others"};
+    if (warnings) warnings->push_back(what + ": the merged report lacks their inputs");
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<Json> MergeReports(const std::vector<Json>& shards, const std::vector<std::string>& names,
+                          const MergeOptions& options, std::vector<std::string>* warnings) {
   if (shards.empty()) return Error{"merge needs at least one report"};
+  auto checked = CheckShardSet(shards, names, options, warnings);
+  if (!checked) return Error{checked.error()};
   const Json& first = shards.front();
   Json merged;
   merged["schema"] = first["schema"];
@@ -108,8 +182,6 @@ Result<Json> MergeReports(const std::vector<Json>& shards) {
   std::vector<std::string> model_order;
   for (const Json& m : first["models"]) model_order.push_back(m["id"].get<std::string>());
   for (const Json& shard : shards) {
-    if (shard["models"] != first["models"] || shard["tool"] != first["tool"])
-      return Error{"the reports were made with different models or tool versions"};
     for (const Json& input : shard["inputs"]) inputs.push_back(input);
     if (shard.contains("findings")) {
       any_findings = true;

@@ -23,8 +23,18 @@ std::vector<Diagnostic> ReportDiagnostics(const Json& report);
 // itself reported an error (a missing input, a bad config).
 bool ReportHasFailures(const Json& report);
 
-// Byte-identical to the unsharded run when the shards cover its files once.
-Result<Json> MergeReports(const std::vector<Json>& shards);
+struct MergeOptions {
+  bool allow_missing_shards = false;  // else a missing shard is an error
+};
+
+// The reports of `--shard K/N` runs (`names`: the files they came from, for
+// messages) as the one report the unsharded run prints, byte-identical to it
+// when the shards are all there. An error naming the files when they are not
+// the shards of one run: a shard given twice, different N, a report made
+// without --shard among them, different options, inputs, models or tool
+// versions; a missing shard too unless allowed, then a line in `warnings`.
+Result<Json> MergeReports(const std::vector<Json>& shards, const std::vector<std::string>& names,
+                          const MergeOptions& options, std::vector<std::string>* warnings);
 
 struct ReportDiff {
   Json json;         // {"changes": [...], "added": [...], "removed": [...]}

@@ -49,9 +49,14 @@ jobs:
       - name: Merge the shards, write SARIF, fail on errors
         run: |
           t=/opt/tierlint/build/analyzer/tierlint
-          $t merge shard-*.json -o tierlint.json
-          $t render tierlint.json --format sarif -o tierlint.sarif
-          $t render tierlint.json            # compiler-style findings in the log
+          $t merge shard-*.json -o tierlint.json    # exit 2 when a shard is missing
+          # render exits 2 when an input failed to compile (as the lint did); the
+          # SARIF is written first and says so in invocations[0], and the log
+          # still gets the findings and the compile errors.
+          status=0
+          $t render tierlint.json --format sarif -o tierlint.sarif || status=$?
+          $t render tierlint.json || status=$?  # compiler-style findings in the log
+          [ "$status" = 0 ]
           # Fail the job when an error-level finding exists.
           ! grep -q '"severity": "error"' tierlint.json
       - uses: github/codeql-action/upload-sarif@v3

@@ -65,6 +65,14 @@ check([d["file"] for d in failed_report.get("diagnostics", [])] ==
       [os.path.join(failing_dir, "missing.frag")],
       f"the missing input is in the report's diagnostics: {failed_report.get('diagnostics')}")
 
+# A shard's report says which shard of which run it is (merge checks the set).
+rc, shard_report, _ = run_json("lint", "shaders/brdf", "--format", "json", "--fail-on", "never",
+                               "--shard", "1/2", "--no-cache")
+errors = list(report_validator.iter_errors(shard_report))
+for e in errors[:10]:
+    print("schema:", list(e.path), e.message[:200])
+check(not errors and shard_report["shard"]["count"] == 2, "a --shard report matches the report schema")
+
 sarif_schema = os.path.join(SHARED, "schemas", "sarif-schema-2.1.0.json")
 if os.path.exists(sarif_schema):
     rc, sarif, _ = run_json("lint", "shaders", "--format", "sarif", "--fail-on", "never")

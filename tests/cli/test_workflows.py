@@ -119,6 +119,59 @@ with open(merged) as f:
     check(f.read() == one, "merged shards are byte-identical to the unsharded run")
 rc, _, err = run("lint", "shaders", "--shard", "4/3")
 check(rc == 2 and "--shard" in err, "a bad --shard is a usage error")
+# merge refuses a set of shards that is not one whole run: a CI merge step must
+# not pass with a shard given twice, missing, or from another run.
+rc, out, err = run("merge", shards[0], shards[0])
+check(rc == 2 and out == "" and err.count(shards[0]) >= 1 and "1/3" in err,
+      f"a shard given twice is refused, naming it: {err!r}")
+rc, out, err = run("merge", shards[0], shards[1])
+check(rc == 2 and out == "" and "3/3" in err and "--allow-missing-shards" in err,
+      f"a missing shard is refused, naming it and the way out: {err!r}")
+allowed = os.path.join(tmp, "allowed.json")
+rc, _, err = run("merge", shards[0], shards[1], "--allow-missing-shards", "-o", allowed)
+with open(allowed) as f:
+    partial = json.load(f)
+check(rc == 0 and "3/3" in err, f"--allow-missing-shards merges what is there, with a warning: {err!r}")
+check({e["file"] for e in partial["inputs"]} ==
+      {e["file"] for p in shards[:2] for e in json.load(open(p))["inputs"]},
+      "the partial merge has the given shards' inputs")
+unsharded = os.path.join(tmp, "unsharded.json")
+with open(unsharded, "w") as f:
+    f.write(one)
+rc, _, err = run("merge", shards[0], shards[1], shards[2], unsharded)
+check(rc == 2 and unsharded in err and "--shard" in err,
+      f"a report made without --shard is refused among shards, naming it: {err!r}")
+four = os.path.join(tmp, "four.json")
+run("lint", "shaders", "--format", "json", "--fail-on", "never", "--no-cache", "--shard", "2/4", "-o", four)
+rc, _, err = run("merge", shards[0], shards[1], shards[2], four)
+check(rc == 2 and four in err and "2/4" in err, f"shards of different counts are refused: {err!r}")
+other = os.path.join(tmp, "other_options.json")
+run("lint", "shaders", "--format", "json", "--fail-on", "never", "--no-cache", "--shard", "3/3",
+    "-D", "EXTRA=1", "-o", other)
+rc, _, err = run("merge", shards[0], shards[1], other)
+check(rc == 2 and other in err and "options" in err,
+      f"shards made with different options are refused: {err!r}")
+other_models = os.path.join(tmp, "other_models.json")
+run("lint", "shaders", "--format", "json", "--fail-on", "never", "--no-cache", "--shard", "3/3",
+    "--gpu", "mali-400-mp", "-o", other_models)
+rc, _, err = run("merge", shards[0], shards[1], other_models)
+check(rc == 2 and other_models in err, f"shards made with different models are refused: {err!r}")
+rc, _, err = run("merge", unsharded, "-o", os.path.join(tmp, "alone.json"))
+check(rc == 0, f"one unsharded report (e.g. --shard 1/1) merges to itself: {err!r}")
+# A run with a missing input: every shard reports it, the merge once, as the
+# unsharded run does.
+missing_input = os.path.join(tmp, "no_such_shader.frag")
+whole = run("lint", "shaders/brdf", missing_input, "--format", "json", "--fail-on", "never",
+            "--no-cache")[1]
+parts = []
+for k in (1, 2):
+    path = os.path.join(tmp, f"missing_part{k}.json")
+    run("lint", "shaders/brdf", missing_input, "--format", "json", "--fail-on", "never",
+        "--no-cache", "--shard", f"{k}/2", "-o", path)
+    parts.append(path)
+rc, merged_text, err = run("merge", *parts)
+check(rc == 0 and merged_text == whole,
+      f"a run's own diagnostics merge once, byte-identical to the unsharded run: {err!r}")
 
 # --- diff: a slower shader is reported per model, --fail-above gates it.
 old_shader = write(os.path.join(tmp, "d", "s.frag"), """#version 300 es
