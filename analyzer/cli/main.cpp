@@ -93,6 +93,11 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
 }
 
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 bool WriteOutput(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
     std::fwrite(text.data(), 1, text.size(), stdout);
@@ -229,6 +234,14 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
   if (!args.quiet && isatty(fileno(stderr))) o.progress = ProgressBar();
   o.variant_axes = args.variants;
   o.max_variants = args.max_variants;
+  if (!args.baseline.empty() && (EndsWith(args.baseline, ".json") || ReadReport(args.baseline))) {
+    // A report has many shaders and none of them is "the" 100%: say so before
+    // any work, rather than failing on it as a shader after the table.
+    std::cerr << args.baseline << ": error: --baseline here is the shader that costs 100%; this "
+              << "is a JSON report (to compare two reports: tierlint diff OLD.json NEW.json; "
+              << "to drop known findings: tierlint lint --baseline REPORT.json)\n";
+    return false;
+  }
   o.baseline_file = args.baseline;
   o.input.max_file_bytes = args.max_file_size;
   o.input.compile.include_dirs = args.include_dirs;
@@ -255,6 +268,7 @@ int RunAnalyze(const CommonArgs& args, const std::string& format, const std::str
   if (!Prepare(args, &p)) return kExitBadInput;
   RunResult result = Run(p.options, p.models, p.selected);
   PrintDiagnostics(result.diagnostics);
+  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
   std::string text;
   if (format == "json") {
     text = result.report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
@@ -275,6 +289,7 @@ int RunReport(const CommonArgs& args, const std::string& out_dir) {
   if (!Prepare(args, &p)) return kExitBadInput;
   RunResult result = Run(p.options, p.models, p.selected);
   PrintDiagnostics(result.diagnostics);
+  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
@@ -324,6 +339,7 @@ int RunReportHtml(const CommonArgs& args, const std::string& out_dir) {
   p.options.lint = true;
   RunResult result = Run(p.options, p.models, p.selected);
   PrintDiagnostics(result.diagnostics);
+  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
@@ -371,22 +387,34 @@ struct LintArgs {
 };
 
 int RunLint(CommonArgs args, const LintArgs& lint) {
-  // For lint, --baseline REPORT.json is a previous report: only new findings count.
+  // For lint, --baseline REPORT.json is a previous report: only new findings
+  // count. A shader there (compare's meaning) only adds percent_of_baseline to
+  // the JSON report (for the HTML report's chart): in text or SARIF it would
+  // change nothing, and a user who meant a findings baseline would not know.
   std::optional<Json> findings_baseline;
-  if (args.baseline.size() > 5 && args.baseline.substr(args.baseline.size() - 5) == ".json") {
+  if (!args.baseline.empty()) {
     auto baseline = ReadReport(args.baseline);
-    if (!baseline) {
+    if (baseline) {
+      findings_baseline = baseline.value();
+      args.baseline.clear();
+    } else if (EndsWith(args.baseline, ".json")) {
       std::cerr << baseline.error() << "\n";
       return kExitBadInput;
+    } else if (lint.format != "json") {
+      std::cerr
+          << args.baseline << ": error: lint --baseline takes the JSON report of an "
+          << "earlier run (tierlint lint --format json -o known.json) and reports only the "
+          << "findings it does not have; a shader as the cost that is 100% changes no "
+          << "finding (it adds percent_of_baseline to --format json; the table is compare's)\n";
+      return kExitBadInput;
     }
-    findings_baseline = baseline.value();
-    args.baseline.clear();
   }
   Prepared p;
   if (!Prepare(args, &p)) return kExitBadInput;
   p.options.lint = true;
   RunResult result = Run(p.options, p.models, p.selected);
   PrintDiagnostics(result.diagnostics);
+  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
   if (findings_baseline) FilterBaselineFindings(&result.report, *findings_baseline);
   std::string text;
   if (lint.format == "json")
@@ -576,6 +604,8 @@ int main(int argc, char** argv) {
   CLI::App* analyze_cmd =
       app.add_subcommand("analyze", "Profile shaders and score them on every GPU model");
   AddCommonOptions(analyze_cmd, &analyze);
+  analyze_cmd->get_option("--baseline")
+      ->description("Shader that costs 100%: the table gives every cost as % of it (as compare)");
   analyze_cmd->add_option("--format", analyze_format, "text or json")
       ->check(CLI::IsMember({"text", "json"}));
   analyze_cmd->add_option("-o,--output", analyze_output, "Write the report to FILE");
@@ -585,6 +615,8 @@ int main(int argc, char** argv) {
   CLI::App* compare_cmd = app.add_subcommand(
       "compare", "The seed's table: every variant's cost as % of --baseline on every GPU model");
   AddCommonOptions(compare_cmd, &compare);
+  compare_cmd->get_option("--baseline")
+      ->description("Shader that costs 100% (the seed's table); required");
   compare_cmd->add_option("--format", compare_format, "text or json")
       ->check(CLI::IsMember({"text", "json"}));
   compare_cmd->add_option("-o,--output", compare_output, "Write the table to FILE");
@@ -594,6 +626,8 @@ int main(int argc, char** argv) {
   CLI::App* report_cmd =
       app.add_subcommand("report", "Write one JSON report per GPU model, plus index.json");
   AddCommonOptions(report_cmd, &report);
+  report_cmd->get_option("--baseline")
+      ->description("Shader that costs 100%: each score gets percent_of_baseline");
   report_cmd->add_option("--out", report_out, "Output folder");
   std::string report_format = "json";
   report_cmd
@@ -612,6 +646,10 @@ int main(int argc, char** argv) {
   CLI::App* lint_cmd = app.add_subcommand(
       "lint", "Report findings like a compiler (the default when the first argument is a path)");
   AddCommonOptions(lint_cmd, &lint);
+  lint_cmd->get_option("--baseline")
+      ->description(
+          "JSON report of an earlier lint run: only findings it does not have count (a shader: "
+          "percent_of_baseline in --format json)");
   lint_cmd->add_option("--format", lint_args.format, "text, json or sarif")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   lint_cmd->add_option("-o,--output", lint_args.output, "Write the report to FILE");

@@ -332,11 +332,17 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
     baseline = AnalyzeInput(options.baseline_file, options.input);
     for (const Diagnostic& d : baseline.diagnostics) result.diagnostics.push_back(d);
     if (!baseline.analysis) {
+      // Every "% of baseline" would be blank: analyzing the inputs is wasted.
+      result.diagnostics.push_back(
+          {Severity::kError,
+           {options.baseline_file},
+           "the --baseline shader cannot be analyzed; no input was scored"});
       result.bad_input = true;
-    } else {
-      for (const GpuModel* m : selected)
-        baseline_scores.push_back(ScoreOnModel(*baseline.analysis, *m, models.budget(m->tier)));
+      result.baseline_failed = true;
+      return result;
     }
+    for (const GpuModel* m : selected)
+      baseline_scores.push_back(ScoreOnModel(*baseline.analysis, *m, models.budget(m->tier)));
   }
 
   // Each file's config: --config, else the nearest .tierlint.json above it.

@@ -41,6 +41,7 @@ std::vector<AnalyzedInput> AnalyzeFileVariants(const std::string& path, const Ru
 struct RunResult {
   Json report;
   bool bad_input = false;               // an input failed: exit status 2
+  bool baseline_failed = false;         // --baseline cannot be analyzed: nothing else was
   std::vector<Diagnostic> diagnostics;  // to print on stderr, in input order
 };
 

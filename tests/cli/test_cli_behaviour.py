@@ -72,6 +72,42 @@ run("lint", good, "--format", "json", "--fail-on", "never", "-o", clean, check_r
 rc, _, err = run("render", clean)
 check(rc == 0 and err == "", f"render of a clean report exits 0 quietly (got {rc}: {err!r})")
 
+# compare --baseline is the shader that costs 100%: a JSON report there, or a
+# baseline that does not compile, is refused before any table is printed.
+brdf_baseline = "shaders/brdf/baseline_normalized_blinn_phong.frag"
+rc, out, err = run("compare", "shaders/brdf", "--baseline", clean)
+check(rc == 2 and out == "" and clean in err and "JSON report" in err and "tierlint diff" in err,
+      f"compare --baseline REPORT.json is refused up front, pointing at diff: {rc} {out[:200]!r} {err!r}")
+rc, out, err = run("compare", "shaders/brdf", "--baseline", bad)
+check(rc == 2 and out == "" and f"{bad}:4:" in err and "baseline" in err,
+      f"a baseline that does not compile is refused before the table: {rc} {out[:200]!r} {err!r}")
+rc, out, _ = run("compare", "shaders/brdf", "--baseline", brdf_baseline, "--gpu", "mali-400-mp")
+check(rc == 0 and "100%" in out, "compare with a shader baseline still prints the table")
+
+# lint --baseline is an earlier JSON report (known findings are dropped): a
+# shader there changes no finding, so text and SARIF refuse it rather than
+# ignore it; JSON keeps its percent_of_baseline (the HTML report's chart).
+# Each command's --help says what --baseline is there.
+for fmt in ("text", "sarif"):
+    rc, out, err = run("lint", "shaders/fp16", "--baseline", "shaders/fp16/epsilon_1e5.frag",
+                       "--format", fmt)
+    check(rc == 2 and out == "" and "epsilon_1e5.frag" in err and "JSON report" in err and
+          "compare" in err, f"lint --format {fmt} --baseline SHADER is refused with the reason: {rc} {err!r}")
+rc, with_percent, _ = run_json("lint", "shaders/fp16", "--baseline", "shaders/fp16/epsilon_1e5.frag",
+                               "--format", "json", "--fail-on", "never")
+check(rc == 0 and all("percent_of_baseline" in g for e in with_percent["inputs"] for g in e["gpus"]),
+      f"lint --format json --baseline SHADER gives percent_of_baseline (exit {rc})")
+rc, linted_all, _ = run_json("lint", "shaders/fp16", "--format", "json", "--fail-on", "never")
+known = os.path.join(tmp, "known.json")
+run("lint", "shaders/fp16", "--format", "json", "--fail-on", "never", "-o", known)
+rc, linted_new, _ = run_json("lint", "shaders/fp16", "--format", "json", "--baseline", known)
+check(rc == 0 and linted_all["findings"] and not linted_new["findings"],
+      f"lint --baseline REPORT.json drops the known findings (exit {rc})")
+for command, wanted in (("lint", "report"), ("compare", "100%"), ("analyze", "100%")):
+    rc, out, _ = run(command, "--help")
+    line = next((l for l in out.splitlines() if l.strip().startswith("--baseline")), "")
+    check(wanted in line, f"{command} --help says what --baseline is there: {line.strip()!r}")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
