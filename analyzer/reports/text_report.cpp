@@ -29,13 +29,26 @@ char BoundLetter(const std::string& bound) {
   return bound == "tex" ? 'T' : bound == "varying" ? 'V' : 'A';
 }
 
+// The entry whose scores `input` shares: itself, or the variant it is
+// identical_to (same preprocessed text, so not compiled again and without gpus).
+const Json& ScoredEntry(const Json& report, const Json& input) {
+  if (!input.contains("identical_to")) return input;
+  const Json& twin = input.at("identical_to");
+  for (const Json& other : report.at("inputs"))
+    if (other.at("file") == twin.at("file") &&
+        other.at("variant").at("name") == twin.at("variant") && !other.contains("identical_to"))
+      return other;
+  return input;
+}
+
 template <typename Cell>
 std::string Table(const Json& report, const std::string& title, Cell cell) {
   const Json& models = report.at("models");
-  size_t label_width = 8;
+  // As wide as the longest label, title included: a wider row would push its
+  // cells out from under their headers.
+  size_t label_width = std::max<size_t>(8, title.size());
   for (const Json& input : report.at("inputs"))
     label_width = std::max(label_width, InputLabel(input).size());
-  label_width = std::min<size_t>(label_width, 60);
   std::string out = Pad(title, label_width);
   std::vector<size_t> widths;
   for (const Json& m : models) {
@@ -44,8 +57,9 @@ std::string Table(const Json& report, const std::string& title, Cell cell) {
     out += Pad(m.at("id").get<std::string>(), w, true);
   }
   out += "\n";
-  for (const Json& input : report.at("inputs")) {
-    out += Pad(InputLabel(input), label_width);
+  for (const Json& entry : report.at("inputs")) {
+    out += Pad(InputLabel(entry), label_width);
+    const Json& input = ScoredEntry(report, entry);
     if (!input.contains("gpus")) {
       out += "  " + input.at("status").get<std::string>() + "\n";
       continue;

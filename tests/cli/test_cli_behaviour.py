@@ -108,6 +108,49 @@ for command, wanted in (("lint", "report"), ("compare", "100%"), ("analyze", "10
     line = next((l for l in out.splitlines() if l.strip().startswith("--baseline")), "")
     check(wanted in line, f"{command} --help says what --baseline is there: {line.strip()!r}")
 
+# Text tables: every row as wide as its header, however long the labels (the
+# label column is as wide as the longest label), and a variant identical to
+# another shows that variant's numbers on every GPU.
+
+
+def tables(text):
+    """The tables of a text output: runs of lines from a header to a blank line."""
+    blocks, block = [], []
+    for line in text.splitlines() + [""]:
+        if line.strip():
+            block.append(line)
+        elif block:
+            blocks.append(block)
+            block = []
+    found = []
+    for b in blocks:
+        header = next((i for i, l in enumerate(b) if l.split()[-1] in ("mali-400-mp", "tegra-k1")), None)
+        if header is not None and len(b) > header + 1:
+            found.append(b[header:])
+    return found
+
+
+rc, out, _ = run("compare", "shaders/brdf", "--baseline", brdf_baseline,
+                 "--gpu", "mali-400-mp,sgx-54x,g6x30,tegra-k1")
+found = tables(out)
+check(rc == 0 and len(found) == 2, f"compare prints two tables: {out[:300]!r}")
+check(any(len(l.split("  ")[0]) > 60 for t in found for l in t[1:]),
+      "the BRDF labels run past 60 characters (the case being tested)")
+for t in found:
+    widths = {len(l) for l in t}
+    check(len(widths) == 1, f"compare rows are as wide as the header: {sorted(widths)}\n" + "\n".join(t[:3]))
+axes = os.path.join(tmp, "var.frag")
+with open(axes, "w") as f:
+    f.write("#version 100\nprecision mediump float;\nuniform sampler2D t;\nvarying vec2 uv;\n"
+            "void main() { gl_FragColor = texture2D(t, uv) * 0.5; }\n")
+rc, out, _ = run("analyze", axes, "--gpu", "g6x30,mali-400-mp", "--variant", "_,UNUSED", "--no-cache")
+rows = tables(out)[0] if tables(out) else []
+check(rc == 0 and len(rows) == 3, f"analyze prints the header and two variant rows: {out!r}")
+if len(rows) == 3:
+    check(len({len(l) for l in rows}) == 1, f"the identical variant's row is aligned:\n{out}")
+    check(rows[2].startswith(axes + " [UNUSED]") and rows[1].split()[1:] == rows[2].split()[2:],
+          f"the identical variant shows its twin's numbers on every GPU:\n{out}")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
