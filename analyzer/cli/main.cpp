@@ -4,9 +4,11 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -104,18 +106,33 @@ bool WriteOutput(const std::string& path, const std::string& text) {
     std::fflush(stdout);
     return true;
   }
+  // The common cause first, in words: a folder that does not exist (the
+  // system's "No such file or directory" would not say which part is missing).
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::exists(folder, ec) && !ec) {
+    std::cerr << "tierlint: error: cannot write " << path << ": the folder " << folder.string()
+              << " does not exist\n";
+    return false;
+  }
   // Written to a temporary file and renamed: a report is never half-written.
   const std::string temp = path + ".tmp";
   SetOutputInProgress(temp);  // removed if SIGINT/SIGTERM arrives meanwhile
   bool written;
+  errno = 0;
   {
     std::ofstream out(temp, std::ios::binary);
     out << text;
+    out.flush();
     written = static_cast<bool>(out);
   }
   written = written && std::rename(temp.c_str(), path.c_str()) == 0;
+  const int error = errno;
   if (!written) std::remove(temp.c_str());
   ClearOutputInProgress();
+  if (!written)
+    std::cerr << "tierlint: error: cannot write " << path << ": "
+              << (error ? std::strerror(error) : "write failed") << "\n";
   return written;
 }
 
@@ -276,10 +293,7 @@ int RunAnalyze(const CommonArgs& args, const std::string& format, const std::str
     text = result.report.contains("baseline") ? RenderBaselineTable(result.report)
                                               : RenderMatrix(result.report);
   }
-  if (!WriteOutput(output, text)) {
-    std::cerr << "tierlint: error: cannot write " << output << "\n";
-    return kExitBadInput;
-  }
+  if (!WriteOutput(output, text)) return kExitBadInput;
   return result.bad_input ? kExitBadInput : kExitOk;
 }
 
@@ -316,10 +330,8 @@ int RunReport(const CommonArgs& args, const std::string& out_dir) {
       per_model["inputs"].push_back(entry);
     }
     if (!WriteOutput(out_dir + "/" + id + ".json",
-                     per_model.dump(2, ' ', false, Json::error_handler_t::replace) + "\n")) {
-      std::cerr << out_dir << ": error: cannot write " << id << ".json\n";
+                     per_model.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"))
       return kExitBadInput;
-    }
     index["models"].push_back({{"id", id}, {"file", id + ".json"}, {"tier", model["tier"]}});
   }
   index["inputs"] = Json::array();
@@ -346,10 +358,7 @@ int RunReportHtml(const CommonArgs& args, const std::string& out_dir) {
     std::cerr << out_dir << ": error: cannot create the folder: " << ec.message() << "\n";
     return kExitBadInput;
   }
-  if (!WriteOutput(out_dir + "/report.html", RenderHtml(result.report))) {
-    std::cerr << out_dir << ": error: cannot write report.html\n";
-    return kExitBadInput;
-  }
+  if (!WriteOutput(out_dir + "/report.html", RenderHtml(result.report))) return kExitBadInput;
   return result.bad_input ? kExitBadInput : kExitOk;
 }
 
@@ -362,10 +371,7 @@ int RunHtml(const std::string& path, const std::string& output, const std::strin
   }
   HtmlOptions options;
   options.source_root = source_root;
-  if (!WriteOutput(output, RenderHtml(*report, options))) {
-    std::cerr << "tierlint: error: cannot write " << output << "\n";
-    return kExitBadInput;
-  }
+  if (!WriteOutput(output, RenderHtml(*report, options))) return kExitBadInput;
   return kExitOk;
 }
 
@@ -423,10 +429,7 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
     text = ToSarif(result.report).dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
   else
     text = RenderFindings(result.report, UseColor(lint.color));
-  if (!WriteOutput(lint.output, text)) {
-    std::cerr << "tierlint: error: cannot write " << lint.output << "\n";
-    return kExitBadInput;
-  }
+  if (!WriteOutput(lint.output, text)) return kExitBadInput;
   if (result.bad_input) return kExitBadInput;
   const std::string fail_on =
       !lint.fail_on.empty() ? lint.fail_on : (!p.fail_on.empty() ? p.fail_on : "error");
@@ -574,7 +577,6 @@ int RunCalibrate(CalibrateArgs args) {
     if (report->model_document.empty()) {
       std::cerr << "tierlint: note: the fit changed no number; " << args.out << " not written\n";
     } else if (!WriteOutput(args.out, report->model_document)) {
-      std::cerr << "tierlint: error: cannot write " << args.out << "\n";
       return kExitBadInput;
     } else {
       std::cerr << "tierlint: wrote " << args.out << "; review it, then put it in a --models "

@@ -151,6 +151,19 @@ if len(rows) == 3:
     check(rows[2].startswith(axes + " [UNUSED]") and rows[1].split()[1:] == rows[2].split()[2:],
           f"the identical variant shows its twin's numbers on every GPU:\n{out}")
 
+# An output that cannot be written says which path and why, whichever command.
+nowhere = os.path.join(tmp, "no_such_dir", "x")
+for args in (("analyze", good), ("lint", good, "--fail-on", "never"), ("render", clean),
+             ("merge", clean), ("html", clean)):
+    rc, _, err = run(*args, "-o", nowhere)
+    check(rc == 2 and nowhere in err and "no_such_dir" in err and "does not exist" in err,
+          f"{args[0]} -o into a missing folder names the path and the reason: {err!r}")
+readonly = os.path.join(tmp, "a_file")
+with open(readonly, "w") as f:
+    f.write("")
+rc, _, err = run("analyze", good, "-o", os.path.join(readonly, "x"))
+check(rc == 2 and "Not a directory" in err, f"-o under a file gives the system's reason: {err!r}")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
