@@ -4,9 +4,11 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -97,24 +99,44 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
 }
 
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 bool WriteOutput(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
     std::fwrite(text.data(), 1, text.size(), stdout);
     std::fflush(stdout);
     return true;
   }
+  // The common cause first, in words: a folder that does not exist (the
+  // system's "No such file or directory" would not say which part is missing).
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::exists(folder, ec) && !ec) {
+    std::cerr << "tierlint: error: cannot write " << path << ": the folder " << folder.string()
+              << " does not exist\n";
+    return false;
+  }
   // Written to a temporary file and renamed: a report is never half-written.
   const std::string temp = path + ".tmp";
   SetOutputInProgress(temp);  // removed if SIGINT/SIGTERM arrives meanwhile
   bool written;
+  errno = 0;
   {
     std::ofstream out(temp, std::ios::binary);
     out << text;
+    out.flush();
     written = static_cast<bool>(out);
   }
   written = written && std::rename(temp.c_str(), path.c_str()) == 0;
+  const int error = errno;
   if (!written) std::remove(temp.c_str());
   ClearOutputInProgress();
+  if (!written)
+    std::cerr << "tierlint: error: cannot write " << path << ": "
+              << (error ? std::strerror(error) : "write failed") << "\n";
   return written;
 }
 
@@ -268,6 +290,14 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
   if (!args.quiet && isatty(fileno(stderr))) o.progress = ProgressBar();
   o.variant_axes = args.variants;
   o.max_variants = args.max_variants;
+  if (!args.baseline.empty() && (EndsWith(args.baseline, ".json") || ReadReport(args.baseline))) {
+    // A report has many shaders and none of them is "the" 100%: say so before
+    // any work, rather than failing on it as a shader after the table.
+    std::cerr << args.baseline << ": error: --baseline here is the shader that costs 100%; this "
+              << "is a JSON report (to compare two reports: tierlint diff OLD.json NEW.json; "
+              << "to drop known findings: tierlint lint --baseline REPORT.json)\n";
+    return false;
+  }
   o.baseline_file = args.baseline;
   o.input.max_file_bytes = args.max_file_size;
   o.input.compile.include_dirs = args.include_dirs;
@@ -294,6 +324,7 @@ int RunAnalyze(const CommonArgs& args, const std::string& format, const std::str
   if (!Prepare(args, &p)) return kExitBadInput;
   RunResult result = Run(p.options, p.models, p.selected);
   PrintDiagnostics(result.diagnostics);
+  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
   std::string text;
   if (format == "json") {
     text = result.report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
@@ -301,10 +332,7 @@ int RunAnalyze(const CommonArgs& args, const std::string& format, const std::str
     text = result.report.contains("baseline") ? RenderBaselineTable(result.report)
                                               : RenderMatrix(result.report);
   }
-  if (!WriteOutput(output, text)) {
-    std::cerr << "tierlint: error: cannot write " << output << "\n";
-    return kExitBadInput;
-  }
+  if (!WriteOutput(output, text)) return kExitBadInput;
   return result.bad_input ? kExitBadInput : kExitOk;
 }
 
@@ -314,6 +342,7 @@ int RunReport(const CommonArgs& args, const std::string& out_dir) {
   if (!Prepare(args, &p)) return kExitBadInput;
   RunResult result = Run(p.options, p.models, p.selected);
   PrintDiagnostics(result.diagnostics);
+  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
@@ -340,10 +369,8 @@ int RunReport(const CommonArgs& args, const std::string& out_dir) {
       per_model["inputs"].push_back(entry);
     }
     if (!WriteOutput(out_dir + "/" + id + ".json",
-                     per_model.dump(2, ' ', false, Json::error_handler_t::replace) + "\n")) {
-      std::cerr << out_dir << ": error: cannot write " << id << ".json\n";
+                     per_model.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"))
       return kExitBadInput;
-    }
     index["models"].push_back({{"id", id}, {"file", id + ".json"}, {"tier", model["tier"]}});
   }
   index["inputs"] = Json::array();
@@ -366,16 +393,14 @@ int RunReportHtml(const CommonArgs& args, const std::string& out_dir) {
   p.options.lint = true;
   RunResult result = Run(p.options, p.models, p.selected);
   PrintDiagnostics(result.diagnostics);
+  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
     std::cerr << out_dir << ": error: cannot create the folder: " << ec.message() << "\n";
     return kExitBadInput;
   }
-  if (!WriteOutput(out_dir + "/report.html", RenderHtml(result.report))) {
-    std::cerr << out_dir << ": error: cannot write report.html\n";
-    return kExitBadInput;
-  }
+  if (!WriteOutput(out_dir + "/report.html", RenderHtml(result.report))) return kExitBadInput;
   std::cerr << "tierlint: wrote " << out_dir << "/report.html\n";
   return result.bad_input ? kExitBadInput : kExitOk;
 }
@@ -389,10 +414,7 @@ int RunHtml(const std::string& path, const std::string& output, const std::strin
   }
   HtmlOptions options;
   options.source_root = source_root;
-  if (!WriteOutput(output, RenderHtml(*report, options))) {
-    std::cerr << "tierlint: error: cannot write " << output << "\n";
-    return kExitBadInput;
-  }
+  if (!WriteOutput(output, RenderHtml(*report, options))) return kExitBadInput;
   return kExitOk;
 }
 
@@ -414,22 +436,34 @@ struct LintArgs {
 };
 
 int RunLint(CommonArgs args, const LintArgs& lint) {
-  // For lint, --baseline REPORT.json is a previous report: only new findings count.
+  // For lint, --baseline REPORT.json is a previous report: only new findings
+  // count. A shader there (compare's meaning) only adds percent_of_baseline to
+  // the JSON report (for the HTML report's chart): in text or SARIF it would
+  // change nothing, and a user who meant a findings baseline would not know.
   std::optional<Json> findings_baseline;
-  if (args.baseline.size() > 5 && args.baseline.substr(args.baseline.size() - 5) == ".json") {
+  if (!args.baseline.empty()) {
     auto baseline = ReadReport(args.baseline);
-    if (!baseline) {
+    if (baseline) {
+      findings_baseline = baseline.value();
+      args.baseline.clear();
+    } else if (EndsWith(args.baseline, ".json")) {
       std::cerr << baseline.error() << "\n";
       return kExitBadInput;
+    } else if (lint.format != "json") {
+      std::cerr
+          << args.baseline << ": error: lint --baseline takes the JSON report of an "
+          << "earlier run (tierlint lint --format json -o known.json) and reports only the "
+          << "findings it does not have; a shader as the cost that is 100% changes no "
+          << "finding (it adds percent_of_baseline to --format json; the table is compare's)\n";
+      return kExitBadInput;
     }
-    findings_baseline = baseline.value();
-    args.baseline.clear();
   }
   Prepared p;
   if (!Prepare(args, &p)) return kExitBadInput;
   p.options.lint = true;
   RunResult result = Run(p.options, p.models, p.selected);
   PrintDiagnostics(result.diagnostics);
+  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
   if (findings_baseline) FilterBaselineFindings(&result.report, *findings_baseline);
   std::string text;
   if (lint.format == "json")
@@ -438,10 +472,7 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
     text = ToSarif(result.report).dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
   else
     text = RenderFindings(result.report, UseColor(lint.color));
-  if (!WriteOutput(lint.output, text)) {
-    std::cerr << "tierlint: error: cannot write " << lint.output << "\n";
-    return kExitBadInput;
-  }
+  if (!WriteOutput(lint.output, text)) return kExitBadInput;
   if (result.bad_input) return kExitBadInput;
   const std::string fail_on =
       !lint.fail_on.empty() ? lint.fail_on : (!p.fail_on.empty() ? p.fail_on : "error");
@@ -493,7 +524,8 @@ int RunConfigDump(const std::string& config_path, const std::string& for_path) {
   return kExitOk;
 }
 
-int RunMerge(const std::vector<std::string>& paths, const std::string& output) {
+int RunMerge(const std::vector<std::string>& paths, const std::string& output,
+             const MergeOptions& options) {
   std::vector<Json> reports;
   for (const std::string& path : paths) {
     auto report = ReadReport(path);
@@ -503,11 +535,13 @@ int RunMerge(const std::vector<std::string>& paths, const std::string& output) {
     }
     reports.push_back(std::move(report.value()));
   }
-  auto merged = MergeReports(reports);
+  std::vector<std::string> warnings;
+  auto merged = MergeReports(reports, paths, options, &warnings);
   if (!merged) {
     std::cerr << "tierlint: error: " << merged.error() << "\n";
     return kExitBadInput;
   }
+  for (const std::string& w : warnings) std::cerr << "tierlint: warning: " << w << "\n";
   return WriteOutput(output, merged->dump(2, ' ', false, Json::error_handler_t::replace) + "\n")
              ? kExitOk
              : kExitBadInput;
@@ -520,6 +554,9 @@ int RunRender(const std::string& path, const std::string& format, const std::str
     std::cerr << report.error() << "\n";
     return kExitBadInput;
   }
+  // As the run that saved the report: its diagnostics on stderr, exit 2 when an
+  // input failed (a CI step that renders the artifact fails as the run did).
+  PrintDiagnostics(ReportDiagnostics(*report));
   std::string text;
   if (format == "sarif")
     text = ToSarif(*report).dump(2) + "\n";
@@ -527,7 +564,8 @@ int RunRender(const std::string& path, const std::string& format, const std::str
     text = RenderMatrix(*report);
   else
     text = RenderFindings(*report, UseColor(color));
-  return WriteOutput(output, text) ? kExitOk : kExitBadInput;
+  if (!WriteOutput(output, text)) return kExitBadInput;
+  return ReportHasFailures(*report) ? kExitBadInput : kExitOk;
 }
 
 int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,
@@ -582,7 +620,6 @@ int RunCalibrate(CalibrateArgs args) {
     if (report->model_document.empty()) {
       std::cerr << "tierlint: note: the fit changed no number; " << args.out << " not written\n";
     } else if (!WriteOutput(args.out, report->model_document)) {
-      std::cerr << "tierlint: error: cannot write " << args.out << "\n";
       return kExitBadInput;
     } else {
       std::cerr << "tierlint: wrote " << args.out << "; review it, then put it in a --models "
@@ -612,6 +649,8 @@ int main(int argc, char** argv) {
   CLI::App* analyze_cmd =
       app.add_subcommand("analyze", "Profile shaders and score them on every GPU model");
   AddCommonOptions(analyze_cmd, &analyze);
+  analyze_cmd->get_option("--baseline")
+      ->description("Shader that costs 100%: the table gives every cost as % of it (as compare)");
   analyze_cmd->add_option("--format", analyze_format, "text or json")
       ->check(CLI::IsMember({"text", "json"}));
   analyze_cmd->add_option("-o,--output", analyze_output, "Write the report to FILE");
@@ -621,6 +660,8 @@ int main(int argc, char** argv) {
   CLI::App* compare_cmd = app.add_subcommand(
       "compare", "The seed's table: every variant's cost as % of --baseline on every GPU model");
   AddCommonOptions(compare_cmd, &compare);
+  compare_cmd->get_option("--baseline")
+      ->description("Shader that costs 100% (the seed's table); required");
   compare_cmd->add_option("--format", compare_format, "text or json")
       ->check(CLI::IsMember({"text", "json"}));
   compare_cmd->add_option("-o,--output", compare_output, "Write the table to FILE");
@@ -630,6 +671,8 @@ int main(int argc, char** argv) {
   CLI::App* report_cmd =
       app.add_subcommand("report", "Write one JSON report per GPU model, plus index.json");
   AddCommonOptions(report_cmd, &report);
+  report_cmd->get_option("--baseline")
+      ->description("Shader that costs 100%: each score gets percent_of_baseline");
   report_cmd->add_option("--out", report_out, "Output folder (default: tierlint-report)");
   std::string report_format = "json";
   report_cmd
@@ -648,6 +691,10 @@ int main(int argc, char** argv) {
   CLI::App* lint_cmd = app.add_subcommand(
       "lint", "Report findings like a compiler (the default when the first argument is a path)");
   AddCommonOptions(lint_cmd, &lint);
+  lint_cmd->get_option("--baseline")
+      ->description(
+          "JSON report of an earlier lint run: only findings it does not have count (a shader: "
+          "percent_of_baseline in --format json)");
   lint_cmd->add_option("--format", lint_args.format, "text, json or sarif")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   lint_cmd->add_option("-o,--output", lint_args.output, "Write the report to FILE");
@@ -679,6 +726,9 @@ int main(int argc, char** argv) {
   CLI::App* merge_cmd = app.add_subcommand("merge", "Combine --shard reports into one report");
   merge_cmd->add_option("reports", merge_paths, "JSON reports of the shards")->required();
   merge_cmd->add_option("-o,--output", merge_output, "Write the merged report to FILE");
+  MergeOptions merge_options;
+  merge_cmd->add_flag("--allow-missing-shards", merge_options.allow_missing_shards,
+                      "Merge the shards given even when some of the N are missing (a warning)");
 
   std::string render_path, render_format = "text", render_output, render_color = "auto";
   CLI::App* render_cmd = app.add_subcommand(
@@ -791,7 +841,7 @@ int main(int argc, char** argv) {
   }
   if (*models_cmd) return RunModels(models_dir, models_format);
   if (*lint_cmd) return RunLint(lint, lint_args);
-  if (*merge_cmd) return RunMerge(merge_paths, merge_output);
+  if (*merge_cmd) return RunMerge(merge_paths, merge_output, merge_options);
   if (*render_cmd) return RunRender(render_path, render_format, render_output, render_color);
   if (*diff_cmd) return RunDiff(diff_old, diff_new, diff_format, diff_fail_above);
   if (*calibrate_cmd) return RunCalibrate(calibrate);

@@ -10,6 +10,8 @@
 #include <tuple>
 
 #include "driver/lint.h"
+#include "driver/variants.h"
+#include "reports/profile_json.h"
 
 namespace tierlint {
 
@@ -27,8 +29,139 @@ Result<Json> ReadReport(const std::string& path) {
   }
 }
 
-Result<Json> MergeReports(const std::vector<Json>& shards) {
+namespace {
+
+// A saved report may have been edited by hand: a malformed diagnostic is
+// skipped rather than thrown across the library's boundary.
+std::vector<Diagnostic> DiagnosticsOf(const Json& list) {
+  std::vector<Diagnostic> out;
+  if (!list.is_array()) return out;
+  for (const Json& d : list) {
+    try {
+      out.push_back(DiagnosticFromJson(d));
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Diagnostic> ReportDiagnostics(const Json& report) {
+  std::vector<Diagnostic> out = DiagnosticsOf(report.value("diagnostics", Json::array()));
+  const Json inputs = report.value("inputs", Json::array());
+  for (size_t begin = 0; begin < inputs.size();) {
+    // One file's variants are consecutive entries.
+    size_t end = begin + 1;
+    while (end < inputs.size() &&
+           inputs[end].value("file_index", 0) == inputs[begin].value("file_index", 0) &&
+           inputs[end].value("file", "") == inputs[begin].value("file", ""))
+      ++end;
+    std::vector<std::pair<Diagnostic, std::vector<std::string>>> once;
+    for (size_t i = begin; i < end; ++i) {
+      const std::string variant = inputs[i].value("variant", Json::object()).value("name", "");
+      for (Diagnostic& diagnostic : DiagnosticsOf(inputs[i].value("diagnostics", Json::array()))) {
+        auto same = std::find_if(once.begin(), once.end(), [&](const auto& seen) {
+          return SameDiagnostic(seen.first, diagnostic);
+        });
+        if (same == once.end())
+          once.push_back({std::move(diagnostic), {variant}});
+        else if (same->second.back() != variant)
+          same->second.push_back(variant);
+      }
+    }
+    for (auto& [diagnostic, variants] : once) {
+      if (variants.size() < end - begin)
+        diagnostic.notes.push_back(VariantsNote(variants, end - begin));
+      out.push_back(std::move(diagnostic));
+    }
+    begin = end;
+  }
+  return out;
+}
+
+bool ReportHasFailures(const Json& report) {
+  for (const Json& input : report.value("inputs", Json::array()))
+    if (input.value("status", "ok") != "ok") return true;
+  return HasErrors(DiagnosticsOf(report.value("diagnostics", Json::array())));
+}
+
+namespace {
+
+std::string ShardName(const Json& shard) {
+  return std::to_string(shard.value("index", 0)) + "/" + std::to_string(shard.value("count", 0));
+}
+
+// Whether `reports` are the shards of one run; an error naming the files if not.
+Result<bool> CheckShardSet(const std::vector<Json>& reports, const std::vector<std::string>& names,
+                           const MergeOptions& options, std::vector<std::string>* warnings) {
+  auto name = [&](size_t i) {
+    return i < names.size() ? names[i] : "report " + std::to_string(i + 1);
+  };
+  const Json& first = reports.front();
+  for (size_t i = 1; i < reports.size(); ++i) {
+    const Json& r = reports[i];
+    if (r.value("tool", Json()) != first.value("tool", Json()))
+      return Error{name(i) + " and " + name(0) + " were made by different tool versions"};
+    if (r.value("models", Json()) != first.value("models", Json()))
+      return Error{name(i) + " and " + name(0) + " were made with different GPU models"};
+    if (r.value("baseline", Json()) != first.value("baseline", Json()))
+      return Error{name(i) + " and " + name(0) + " were made with different --baseline shaders"};
+  }
+  // Reports made without --shard (or with --shard 1/1) are whole runs: one
+  // merges to itself, two would count their shared inputs twice.
+  std::vector<size_t> sharded, whole;
+  for (size_t i = 0; i < reports.size(); ++i)
+    (reports[i].contains("shard") ? sharded : whole).push_back(i);
+  if (!whole.empty() && !sharded.empty())
+    return Error{name(whole.front()) + " was made without --shard but " + name(sharded.front()) +
+                 " is shard " + ShardName(reports[sharded.front()]["shard"]) +
+                 ": merge combines the --shard K/N reports of one run"};
+  if (whole.size() > 1)
+    return Error{name(whole[0]) + " and " + name(whole[1]) +
+                 " were made without --shard: merge combines the --shard K/N reports of one run"};
+  if (sharded.empty()) return true;
+  const Json& shard0 = first["shard"];
+  const int count = shard0.value("count", 0);
+  std::map<int, size_t> by_index;
+  for (size_t i = 0; i < reports.size(); ++i) {
+    const Json& shard = reports[i]["shard"];
+    if (shard.value("count", 0) != count)
+      return Error{name(i) + " is shard " + ShardName(shard) + " but " + name(0) + " is shard " +
+                   ShardName(shard0) + ": the shards of one run have the same N"};
+    if (shard.value("run", "") != shard0.value("run", ""))
+      return Error{name(i) + " and " + name(0) +
+                   " were made with different options or inputs (paths, -D, -I, --variant, "
+                   "--config, lint or analyze...): they are not shards of one run"};
+    auto [it, inserted] = by_index.emplace(shard.value("index", 0), i);
+    if (!inserted)
+      return Error{name(it->second) + " and " + name(i) + " are both shard " + ShardName(shard) +
+                   (name(it->second) == name(i) ? " (the same file given twice)" : "")};
+  }
+  std::string missing;
+  int missing_count = 0;
+  for (int k = 1; k <= count; ++k)
+    if (!by_index.count(k)) {
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(count);
+      ++missing_count;
+    }
+  if (missing_count > 0) {
+    const std::string what = (missing_count == 1 ? "shard " : "shards ") + missing + " missing";
+    if (!options.allow_missing_shards)
+      return Error{what + " (" + std::to_string(by_index.size()) + " of " + std::to_string(count) +
+                   " given); pass --allow-missing-shards to merge the others"};
+    if (warnings) warnings->push_back(what + ": the merged report lacks their inputs");
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<Json> MergeReports(const std::vector<Json>& shards, const std::vector<std::string>& names,
+                          const MergeOptions& options, std::vector<std::string>* warnings) {
   if (shards.empty()) return Error{"merge needs at least one report"};
+  auto checked = CheckShardSet(shards, names, options, warnings);
+  if (!checked) return Error{checked.error()};
   const Json& first = shards.front();
   Json merged;
   merged["schema"] = first["schema"];
@@ -36,13 +169,19 @@ Result<Json> MergeReports(const std::vector<Json>& shards) {
   merged["models"] = first["models"];
   if (first.contains("baseline")) merged["baseline"] = first["baseline"];
   std::vector<Json> inputs;
+  // Every shard gives the run's own diagnostics (a missing input, a bad config):
+  // once each, in the order an unsharded run gives them.
+  Json diagnostics = Json::array();
+  for (const Json& shard : shards)
+    for (const Json& d : shard.value("diagnostics", Json::array()))
+      if (std::find(diagnostics.begin(), diagnostics.end(), d) == diagnostics.end())
+        diagnostics.push_back(d);
+  if (!diagnostics.empty()) merged["diagnostics"] = diagnostics;
   bool any_findings = false;
   FindingSet findings;
   std::vector<std::string> model_order;
   for (const Json& m : first["models"]) model_order.push_back(m["id"].get<std::string>());
   for (const Json& shard : shards) {
-    if (shard["models"] != first["models"] || shard["tool"] != first["tool"])
-      return Error{"the reports were made with different models or tool versions"};
     for (const Json& input : shard["inputs"]) inputs.push_back(input);
     if (shard.contains("findings")) {
       any_findings = true;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/diagnostic.h"
 #include "core/result.h"
 #include "reports/json_util.h"
 
@@ -13,8 +14,27 @@ namespace tierlint {
 
 Result<Json> ReadReport(const std::string& path);
 
-// Byte-identical to the unsharded run when the shards cover its files once.
-Result<Json> MergeReports(const std::vector<Json>& shards);
+// The diagnostics the run that made `report` printed, in its order: the run's
+// own, then each file's, given once per file with a note naming the variants
+// when only some of them gave it.
+std::vector<Diagnostic> ReportDiagnostics(const Json& report);
+
+// True when the run that made `report` exited 2: an input failed, or the run
+// itself reported an error (a missing input, a bad config).
+bool ReportHasFailures(const Json& report);
+
+struct MergeOptions {
+  bool allow_missing_shards = false;  // else a missing shard is an error
+};
+
+// The reports of `--shard K/N` runs (`names`: the files they came from, for
+// messages) as the one report the unsharded run prints, byte-identical to it
+// when the shards are all there. An error naming the files when they are not
+// the shards of one run: a shard given twice, different N, a report made
+// without --shard among them, different options, inputs, models or tool
+// versions; a missing shard too unless allowed, then a line in `warnings`.
+Result<Json> MergeReports(const std::vector<Json>& shards, const std::vector<std::string>& names,
+                          const MergeOptions& options, std::vector<std::string>* warnings);
 
 struct ReportDiff {
   Json json;         // {"changes": [...], "added": [...], "removed": [...]}

@@ -144,6 +144,113 @@ check(rc == 0 and sorted({e["file"] for e in report["inputs"]}) ==
       ["shaders/fp16/epsilon_1e4.frag", "shaders/fp16/ggx_clamped_mediump.frag",
        "shaders/fp16/ggx_unclamped_mediump.frag"],
       f"--exclude leaves out matching files: {sorted({e['file'] for e in report['inputs']})}")
+# A saved report with a failed input renders as the run did: exit 2 and the
+# same diagnostics on stderr (a CI step that renders the artifact must fail too).
+saved = os.path.join(tmp, "failed.json")
+missing = os.path.join(tmp, "missing.frag")
+rc, _, run_err = run("lint", everywhere, fast_only, good, missing, "--gpu", "mali-400-mp",
+                     "--format", "json", "--fail-on", "never", "--no-cache", "-o", saved)
+check(rc == 2, f"lint with failed inputs exits 2 (got {rc})")
+for fmt in ("text", "matrix", "sarif"):
+    rc, _, err = run("render", saved, "--format", fmt)
+    check(rc == 2, f"render --format {fmt} of a report with a failed input exits 2 (got {rc})")
+    check(err == run_err, f"render --format {fmt} prints the run's diagnostics:\n{err}\nwanted:\n{run_err}")
+clean = os.path.join(tmp, "clean.json")
+run("lint", good, "--format", "json", "--fail-on", "never", "-o", clean, check_rc=0)
+rc, _, err = run("render", clean)
+check(rc == 0 and err == "", f"render of a clean report exits 0 quietly (got {rc}: {err!r})")
+
+# compare --baseline is the shader that costs 100%: a JSON report there, or a
+# baseline that does not compile, is refused before any table is printed.
+brdf_baseline = "shaders/brdf/baseline_normalized_blinn_phong.frag"
+rc, out, err = run("compare", "shaders/brdf", "--baseline", clean)
+check(rc == 2 and out == "" and clean in err and "JSON report" in err and "tierlint diff" in err,
+      f"compare --baseline REPORT.json is refused up front, pointing at diff: {rc} {out[:200]!r} {err!r}")
+rc, out, err = run("compare", "shaders/brdf", "--baseline", bad)
+check(rc == 2 and out == "" and f"{bad}:4:" in err and "baseline" in err,
+      f"a baseline that does not compile is refused before the table: {rc} {out[:200]!r} {err!r}")
+rc, out, _ = run("compare", "shaders/brdf", "--baseline", brdf_baseline, "--gpu", "mali-400-mp")
+check(rc == 0 and "100%" in out, "compare with a shader baseline still prints the table")
+
+# lint --baseline is an earlier JSON report (known findings are dropped): a
+# shader there changes no finding, so text and SARIF refuse it rather than
+# ignore it; JSON keeps its percent_of_baseline (the HTML report's chart).
+# Each command's --help says what --baseline is there.
+for fmt in ("text", "sarif"):
+    rc, out, err = run("lint", "shaders/fp16", "--baseline", "shaders/fp16/epsilon_1e5.frag",
+                       "--format", fmt)
+    check(rc == 2 and out == "" and "epsilon_1e5.frag" in err and "JSON report" in err and
+          "compare" in err, f"lint --format {fmt} --baseline SHADER is refused with the reason: {rc} {err!r}")
+rc, with_percent, _ = run_json("lint", "shaders/fp16", "--baseline", "shaders/fp16/epsilon_1e5.frag",
+                               "--format", "json", "--fail-on", "never")
+check(rc == 0 and all("percent_of_baseline" in g for e in with_percent["inputs"] for g in e["gpus"]),
+      f"lint --format json --baseline SHADER gives percent_of_baseline (exit {rc})")
+rc, linted_all, _ = run_json("lint", "shaders/fp16", "--format", "json", "--fail-on", "never")
+known = os.path.join(tmp, "known.json")
+run("lint", "shaders/fp16", "--format", "json", "--fail-on", "never", "-o", known)
+rc, linted_new, _ = run_json("lint", "shaders/fp16", "--format", "json", "--baseline", known)
+check(rc == 0 and linted_all["findings"] and not linted_new["findings"],
+      f"lint --baseline REPORT.json drops the known findings (exit {rc})")
+for command, wanted in (("lint", "report"), ("compare", "100%"), ("analyze", "100%")):
+    rc, out, _ = run(command, "--help")
+    line = next((l for l in out.splitlines() if l.strip().startswith("--baseline")), "")
+    check(wanted in line, f"{command} --help says what --baseline is there: {line.strip()!r}")
+
+# Text tables: every row as wide as its header, however long the labels (the
+# label column is as wide as the longest label), and a variant identical to
+# another shows that variant's numbers on every GPU.
+
+
+def tables(text):
+    """The tables of a text output: runs of lines from a header to a blank line."""
+    blocks, block = [], []
+    for line in text.splitlines() + [""]:
+        if line.strip():
+            block.append(line)
+        elif block:
+            blocks.append(block)
+            block = []
+    found = []
+    for b in blocks:
+        header = next((i for i, l in enumerate(b) if l.split()[-1] in ("mali-400-mp", "tegra-k1")), None)
+        if header is not None and len(b) > header + 1:
+            found.append(b[header:])
+    return found
+
+
+rc, out, _ = run("compare", "shaders/brdf", "--baseline", brdf_baseline,
+                 "--gpu", "mali-400-mp,sgx-54x,g6x30,tegra-k1")
+found = tables(out)
+check(rc == 0 and len(found) == 2, f"compare prints two tables: {out[:300]!r}")
+check(any(len(l.split("  ")[0]) > 60 for t in found for l in t[1:]),
+      "the BRDF labels run past 60 characters (the case being tested)")
+for t in found:
+    widths = {len(l) for l in t}
+    check(len(widths) == 1, f"compare rows are as wide as the header: {sorted(widths)}\n" + "\n".join(t[:3]))
+axes = os.path.join(tmp, "var.frag")
+with open(axes, "w") as f:
+    f.write("#version 100\nprecision mediump float;\nuniform sampler2D t;\nvarying vec2 uv;\n"
+            "void main() { gl_FragColor = texture2D(t, uv) * 0.5; }\n")
+rc, out, _ = run("analyze", axes, "--gpu", "g6x30,mali-400-mp", "--variant", "_,UNUSED", "--no-cache")
+rows = tables(out)[0] if tables(out) else []
+check(rc == 0 and len(rows) == 3, f"analyze prints the header and two variant rows: {out!r}")
+if len(rows) == 3:
+    check(len({len(l) for l in rows}) == 1, f"the identical variant's row is aligned:\n{out}")
+    check(rows[2].startswith(axes + " [UNUSED]") and rows[1].split()[1:] == rows[2].split()[2:],
+          f"the identical variant shows its twin's numbers on every GPU:\n{out}")
+
+# An output that cannot be written says which path and why, whichever command.
+nowhere = os.path.join(tmp, "no_such_dir", "x")
+for args in (("analyze", good), ("lint", good, "--fail-on", "never"), ("render", clean),
+             ("merge", clean), ("html", clean)):
+    rc, _, err = run(*args, "-o", nowhere)
+    check(rc == 2 and nowhere in err and "no_such_dir" in err and "does not exist" in err,
+          f"{args[0]} -o into a missing folder names the path and the reason: {err!r}")
+readonly = os.path.join(tmp, "a_file")
+with open(readonly, "w") as f:
+    f.write("")
+rc, _, err = run("analyze", good, "-o", os.path.join(readonly, "x"))
+check(rc == 2 and "Not a directory" in err, f"-o under a file gives the system's reason: {err!r}")
 
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
