@@ -32,7 +32,9 @@ Rule Fp16DivisorUnderflowRule() {
       "0, when the value's FP16 range reaches into (-6.1e-05, 6.1e-05): for instance max(x, 1e-5), "
       "which flushes to max(x, 0) at FP16. max(x, 1e-4) is not reported. Values of unknown range "
       "(a varying or uniform without a `// tierlint: range(NAME, LO, HI)` annotation) give no "
-      "evidence and are not reported.";
+      "evidence and are not reported, nor are values whose only 0 comes from them (abs(x), x * x, "
+      "sqrt(x) of such an x: [0, +inf] says nothing about how close to 0 x comes); the code's own "
+      "too-small guard on them, max(abs(x), 1e-5), is.";
   rule.info.why =
       "The seed's slide \"Important GPU characteristics for PBR\": \"PBS is more prone to "
       "artifacts @ low precision\", \"Check your epsilons (1e-4 is OK, 1e-5 is not!)\". A divisor "

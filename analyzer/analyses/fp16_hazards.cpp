@@ -28,8 +28,17 @@ bool IsPowerOfTwo(double v) {
   return std::fabs(std::frexp(v, &exponent)) == 0.5;
 }
 
-// A scalar interval that can be 0 or a value FP16 cannot invert.
-bool NearZero(const Interval& v) { return !v.empty() && !v.unknown() && v.Near(0, kFp16MinNormal); }
+// A scalar interval that can be 0 or a value FP16 cannot invert, by evidence:
+// the bound that reaches into (-6.1e-05, 6.1e-05) must be known (a guard's
+// constant, a clamp, a user range), or both bounds when the interval spans 0.
+// abs(x) and x * x of an unknown x are [0, +inf] with an unknown 0: no evidence.
+bool NearZero(const Interval& v) {
+  if (v.empty() || !v.Near(0, kFp16MinNormal)) return false;
+  const bool lo_near = v.lo > -kFp16MinNormal;
+  const bool hi_near = v.hi < kFp16MinNormal;
+  if ((lo_near && v.LoKnown()) || (hi_near && v.HiKnown())) return true;
+  return !lo_near && !hi_near && v.LoKnown() && v.HiKnown();
+}
 
 double NearZeroScore(const Interval& v) {
   return v.Contains(0) ? 2.0 : 1.0 + (kFp16MinNormal - v.MinAbs()) / kFp16MinNormal;

@@ -38,6 +38,8 @@
 //
 // Values of unknown range (a varying or uniform without a user range) give no
 // evidence: a divisor or term whose interval is (-inf, +inf) is not reported,
+// nor a divisor whose 0 only comes from clipping an unknown value (abs(x),
+// x * x, sqrt(x) of an unannotated varying: see Interval::lo_known),
 // and an overflow is only reported where every operand is bounded. Dedupe: one
 // hazard per (kind, file, line), keeping the worst interval (for cancellations,
 // one that feeds a divisor first).

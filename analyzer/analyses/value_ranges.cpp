@@ -31,6 +31,34 @@ double HiSum(double a, double b) {
 // A product bound: 0 * inf is 0 (extended interval arithmetic).
 double Product(double a, double b) { return (a == 0 || b == 0) ? 0.0 : a * b; }
 
+// An interval with explicit knowledge of each bound.
+Interval Bounds(double lo, bool lo_known, double hi, bool hi_known) {
+  Interval r{lo, hi};
+  r.lo_known = lo_known;
+  r.hi_known = hi_known;
+  return r;
+}
+
+bool FullyKnown(const Interval& a) { return a.LoKnown() && a.HiKnown(); }
+
+// A bound chosen between two candidates, with its knowledge: the winner's, or
+// either's on a tie (the same number is justified by the known one).
+struct Bound {
+  double value;
+  bool known;
+};
+Bound Lower(Bound a, Bound b) {
+  if (a.value == b.value) return {a.value, a.known || b.known};
+  return a.value < b.value ? a : b;
+}
+Bound Upper(Bound a, Bound b) {
+  if (a.value == b.value) return {a.value, a.known || b.known};
+  return a.value > b.value ? a : b;
+}
+Interval FromBounds(Bound lo, Bound hi) { return Bounds(lo.value, lo.known, hi.value, hi.known); }
+Bound LoOf(const Interval& a) { return {a.lo, a.LoKnown()}; }
+Bound HiOf(const Interval& a) { return {a.hi, a.HiKnown()}; }
+
 bool AnyEmpty(std::initializer_list<Interval> intervals) {
   for (const Interval& i : intervals)
     if (i.empty()) return true;
@@ -39,45 +67,47 @@ bool AnyEmpty(std::initializer_list<Interval> intervals) {
 
 Interval Monotone(const Interval& a, double (*f)(double)) {
   if (a.empty()) return a;
-  return {f(a.lo), f(a.hi)};
+  return Bounds(f(a.lo), a.LoKnown(), f(a.hi), a.HiKnown());
 }
 
 Interval Abs(const Interval& a) {
   if (a.empty() || a.lo >= 0) return a;
   if (a.hi <= 0) return Negate(a);
-  return {0.0, std::max(-a.lo, a.hi)};
+  // The 0 is only where the input's range crosses 0: as known as that range.
+  return FromBounds({0.0, FullyKnown(a)}, Upper({-a.lo, a.LoKnown()}, HiOf(a)));
 }
 
 Interval Min(const Interval& a, const Interval& b) {
   if (AnyEmpty({a, b})) return Interval::Empty();
-  return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)};
+  return FromBounds(Lower(LoOf(a), LoOf(b)), Lower(HiOf(a), HiOf(b)));
 }
 
 Interval Max(const Interval& a, const Interval& b) {
   if (AnyEmpty({a, b})) return Interval::Empty();
-  return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)};
+  return FromBounds(Upper(LoOf(a), LoOf(b)), Upper(HiOf(a), HiOf(b)));
 }
 
+// Clipping to [0, +inf): a bound raised to 0 is as known as the bound was.
 Interval NonNegativePart(const Interval& a) {
   if (a.empty()) return a;
-  return {std::max(a.lo, 0.0), std::max(a.hi, 0.0)};
+  return Bounds(std::max(a.lo, 0.0), a.LoKnown(), std::max(a.hi, 0.0), a.HiKnown());
 }
 
 Interval Sqrt(const Interval& a) {
   if (a.empty()) return a;
   const Interval p = NonNegativePart(a);
-  return {std::sqrt(p.lo), std::sqrt(p.hi)};
+  return Bounds(std::sqrt(p.lo), p.LoKnown(), std::sqrt(p.hi), p.HiKnown());
 }
 
 Interval Log2(const Interval& a) {
   if (a.empty()) return a;
   const Interval p = NonNegativePart(a);
-  return {std::log2(p.lo), std::log2(p.hi)};  // log2(0) = -inf
+  return Bounds(std::log2(p.lo), p.LoKnown(), std::log2(p.hi), p.HiKnown());  // log2(0) = -inf
 }
 
 Interval Exp2(const Interval& a) {
   if (a.empty()) return a;
-  return {std::exp2(a.lo), std::exp2(a.hi)};
+  return Bounds(std::exp2(a.lo), a.LoKnown(), std::exp2(a.hi), a.HiKnown());
 }
 
 Interval Pow(const Interval& x, const Interval& y) {
@@ -114,8 +144,10 @@ Interval Clamp11(double (*f)(double), const Interval& a, bool decreasing) {
 // A normalized component keeps the sign of the input component.
 Interval NormalizedComponent(const Interval& a) {
   if (a.empty()) return a;
-  if (a.lo == 0 && a.hi == 0) return Interval::Point(0);
-  return {a.lo >= 0 ? 0.0 : -1.0, a.hi <= 0 ? 0.0 : 1.0};
+  if (a.lo == 0 && a.hi == 0) return Bounds(0, FullyKnown(a), 0, FullyKnown(a));
+  // +-1 holds whatever the input; a 0 bound is the input's sign, as known as it.
+  return Bounds(a.lo >= 0 ? 0.0 : -1.0, a.lo >= 0 ? a.LoKnown() : true, a.hi <= 0 ? 0.0 : 1.0,
+                a.hi <= 0 ? a.HiKnown() : true);
 }
 
 Interval Mod(const Interval& x, const Interval& y) {
@@ -186,51 +218,71 @@ double Interval::MinAbs() const {
 
 bool Interval::operator==(const Interval& other) const {
   if (empty() && other.empty()) return true;
-  return lo == other.lo && hi == other.hi;
+  return lo == other.lo && hi == other.hi && LoKnown() == other.LoKnown() &&
+         HiKnown() == other.HiKnown();
 }
 
 Interval Hull(const Interval& a, const Interval& b) {
   if (a.empty()) return b;
   if (b.empty()) return a;
-  return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)};
+  return FromBounds(Lower(LoOf(a), LoOf(b)), Upper(HiOf(a), HiOf(b)));
 }
 
 Interval Intersect(const Interval& a, const Interval& b) {
   if (AnyEmpty({a, b})) return Interval::Empty();
-  return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)};
+  return FromBounds(Upper(LoOf(a), LoOf(b)), Lower(HiOf(a), HiOf(b)));
 }
 
 Interval Add(const Interval& a, const Interval& b) {
   if (AnyEmpty({a, b})) return Interval::Empty();
-  return {LoSum(a.lo, b.lo), HiSum(a.hi, b.hi)};
+  return Bounds(LoSum(a.lo, b.lo), a.LoKnown() && b.LoKnown(), HiSum(a.hi, b.hi),
+                a.HiKnown() && b.HiKnown());
 }
 
 Interval Negate(const Interval& a) {
   if (a.empty()) return a;
-  return {-a.hi, -a.lo};
+  return Bounds(-a.hi, a.HiKnown(), -a.lo, a.LoKnown());
 }
 
 Interval Sub(const Interval& a, const Interval& b) { return Add(a, Negate(b)); }
 
+namespace {
+
+// A product of two bounds; known when both are, or when a known factor is an
+// exact 0 (0 * x = 0 whatever x is).
+Bound ProductBound(Bound x, Bound y) {
+  const bool known = (x.known && y.known) || (x.known && x.value == 0) || (y.known && y.value == 0);
+  return {Product(x.value, y.value), known};
+}
+
+}  // namespace
+
 Interval Mul(const Interval& a, const Interval& b) {
   if (AnyEmpty({a, b})) return Interval::Empty();
-  const double p[4] = {Product(a.lo, b.lo), Product(a.lo, b.hi), Product(a.hi, b.lo),
-                       Product(a.hi, b.hi)};
-  return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+  const Bound p[4] = {ProductBound(LoOf(a), LoOf(b)), ProductBound(LoOf(a), HiOf(b)),
+                      ProductBound(HiOf(a), LoOf(b)), ProductBound(HiOf(a), HiOf(b))};
+  Bound lo = p[0], hi = p[0];
+  for (const Bound& q : p) {
+    lo = Lower(lo, q);
+    hi = Upper(hi, q);
+  }
+  return FromBounds(lo, hi);
 }
 
 Interval Square(const Interval& a) {
   if (a.empty()) return a;
-  if (a.lo >= 0) return {Product(a.lo, a.lo), Product(a.hi, a.hi)};
-  if (a.hi <= 0) return {Product(a.hi, a.hi), Product(a.lo, a.lo)};
-  return {0.0, std::max(Product(a.lo, a.lo), Product(a.hi, a.hi))};
+  if (a.lo >= 0) return Bounds(Product(a.lo, a.lo), a.LoKnown(), Product(a.hi, a.hi), a.HiKnown());
+  if (a.hi <= 0) return Bounds(Product(a.hi, a.hi), a.HiKnown(), Product(a.lo, a.lo), a.LoKnown());
+  // As in Abs: the 0 says only that the input's range crosses 0.
+  return FromBounds({0.0, FullyKnown(a)},
+                    Upper({Product(a.lo, a.lo), a.LoKnown()}, {Product(a.hi, a.hi), a.HiKnown()}));
 }
 
 Interval Reciprocal(const Interval& a) {
   if (a.empty()) return a;
-  if (a.lo > 0 || a.hi < 0) return {1.0 / a.hi, 1.0 / a.lo};
-  if (a.lo == 0 && a.hi > 0) return {1.0 / a.hi, kInf};
-  if (a.hi == 0 && a.lo < 0) return {-kInf, 1.0 / a.lo};
+  if (a.lo > 0 || a.hi < 0) return Bounds(1.0 / a.hi, a.HiKnown(), 1.0 / a.lo, a.LoKnown());
+  if (a.lo == 0 && a.hi > 0) return Bounds(1.0 / a.hi, a.HiKnown(), kInf, false);
+  if (a.hi == 0 && a.lo < 0) return Bounds(-kInf, false, 1.0 / a.lo, a.LoKnown());
   return Interval::Everything();  // straddles 0, or exactly 0 (either infinity)
 }
 
@@ -939,7 +991,9 @@ ValueRange ValueRanges::Evaluate(const ir::Instruction& instruction) {
     case spv::OpFwidth:
     case spv::OpFwidthFine:
     case spv::OpFwidthCoarse:
-      for (Interval& c : r.components) c = {0.0, kInf};
+      // |dFdx| + |dFdy|: as in abs(), the 0 is as known as the input.
+      for (size_t i = 0; i < n; ++i)
+        r.components[i] = Bounds(0.0, FullyKnown(C(op(0), i)), kInf, false);
       break;
     default:
       break;  // unknown
@@ -1144,7 +1198,8 @@ ValueRange ValueRanges::EvaluateExt(const ir::Instruction& instruction) {
       Interval length = Sqrt(sum);
       const double bound = distance ? HiSum(a.max_length, b.max_length) : a.max_length;
       if (!length.empty() && std::isfinite(bound)) {
-        const Interval bounded = Intersect(length, {0.0, bound});
+        // The 0 carries no knowledge: the length's own lower bound decides.
+        const Interval bounded = Intersect(length, Bounds(0.0, false, bound, true));
         if (!bounded.empty()) length = bounded;
       }
       r.components[0] = length;

@@ -22,6 +22,15 @@
 //   sees x's full range). A loop phi that keeps growing is widened to the next
 //   threshold of {0, +-1, +-65504, +-inf}: loop counters and accumulators end
 //   at +inf, a decaying s *= 0.5 stays in [0, 1].
+// - each bound says whether it is evidence ("known"): constants, user ranges,
+//   texture samples and the fixed output range of an operation whatever its
+//   input (normalize's and sin's [-1, 1], fract's [0, 1]) are; a bound that an
+//   operation only clips an unknown input's range to is not (abs(x) >= 0,
+//   x * x >= 0, sqrt(x) >= 0 of an unknown x say nothing about how close to 0
+//   x comes), nor is any infinite bound, nor a bound computed from one. The
+//   FP16 hazards report a value near 0 only when the bound that reaches 0 is
+//   known, so 1.0 / abs(vX) of an unannotated varying is no evidence while
+//   1.0 / max(vX, 1e-5) is (its 1e-5 is the code's own guard).
 // - NaN is not tracked: 0 * inf counts as 0 in bounds, sqrt/log of negative
 //   numbers use the non-negative part of the interval.
 // - `fp16` mode evaluates everything as FP16 would: constants and results whose
@@ -30,6 +39,7 @@
 //   these ranges.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -50,6 +60,10 @@ constexpr double kFp16Max = 65504.0;
 struct Interval {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
+  // Whether the bound is evidence (see the header comment); read through
+  // LoKnown() / HiKnown(), which count infinite bounds as unknown.
+  bool lo_known = true;
+  bool hi_known = true;
 
   static Interval Everything() { return {}; }
   static Interval Empty() {
@@ -59,17 +73,23 @@ struct Interval {
 
   bool empty() const { return lo > hi; }
   bool unknown() const;  // (-inf, +inf): nothing is known
+  bool LoKnown() const { return lo_known && std::isfinite(lo); }
+  bool HiKnown() const { return hi_known && std::isfinite(hi); }
   bool Contains(double v) const { return lo <= v && v <= hi; }
   // Intersects the open interval (-epsilon, +epsilon).
   bool Near(double center, double epsilon) const;
   double MaxAbs() const;  // largest magnitude; 0 when empty
   double MinAbs() const;  // smallest magnitude (0 when the interval contains 0)
+  // Equal bounds and equal knowledge of them (the fixed point needs both).
   bool operator==(const Interval& other) const;
   bool operator!=(const Interval& other) const { return !(*this == other); }
 };
 
 // Interval arithmetic, exposed for the hazard analysis and tests. Bounds follow
 // the extended-real conventions above; any empty operand gives an empty result.
+// A result bound is known when the operand bounds it is computed from are (a
+// tie between two candidates is known when either is; a product with a known
+// exact 0 factor is a known 0).
 Interval Hull(const Interval& a, const Interval& b);
 Interval Intersect(const Interval& a, const Interval& b);
 Interval Add(const Interval& a, const Interval& b);

@@ -114,6 +114,24 @@ TEST(Fp16, UnknownValuesGiveNoEvidence) {
       << Describe(input.analysis->fp16_hazards());
 }
 
+TEST(Fp16, ClippedUnknownValuesGiveNoEvidence) {
+  // abs(), squares and sqrt() of an unknown varying are [0, +inf]: the 0 is
+  // where the unknown range crosses 0, not a sign that the value gets there.
+  auto input = AnalyzeOk(Frag("uniform float u;",
+                              "o = vec4(1.0 / abs(v.x), 1.0 / (v.y * v.y), inversesqrt(abs(u)),"
+                              " 1.0 / (2.0 * sqrt(v.w)));"));
+  EXPECT_EQ(input.analysis->fp16_hazards().Count(HazardKind::kDivisorUnderflow), 0u)
+      << Describe(input.analysis->fp16_hazards());
+}
+
+TEST(Fp16, TheGuardOfAClippedUnknownValueIsEvidence) {
+  // The code's own floor, 1e-5, is 0 at FP16 whatever v.x is.
+  auto input = AnalyzeOk(Frag("", "o = vec4(1.0 / max(abs(v.x), 1e-5));"));
+  const auto divisors = Of(input.analysis->fp16_hazards(), HazardKind::kDivisorUnderflow);
+  ASSERT_EQ(divisors.size(), 1u) << Describe(input.analysis->fp16_hazards());
+  EXPECT_EQ(divisors[0].range.lo, 0);
+}
+
 TEST(Fp16, SubnormalConstantInArithmetic) {
   auto input = AnalyzeOk(Frag("", "o = v * 0.00001 + v;"));
   const auto constants = Of(input.analysis->fp16_hazards(), HazardKind::kConstantUnderflow);

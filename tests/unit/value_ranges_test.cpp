@@ -62,6 +62,26 @@ TEST(Ranges, IntervalArithmetic) {
   EXPECT_TRUE(Add(Interval::Empty(), {0, 1}).empty());
 }
 
+TEST(Ranges, BoundsKnowWhetherTheyAreEvidence) {
+  const Interval unknown = Interval::Everything();
+  EXPECT_FALSE(unknown.LoKnown());
+  EXPECT_FALSE(unknown.HiKnown());
+  // x * x >= 0 of an unknown x: the 0 is no evidence; of x in [-2, 3] it is.
+  EXPECT_FALSE(Square(unknown).LoKnown());
+  EXPECT_TRUE(Square({-2, 3}).LoKnown());
+  EXPECT_TRUE(Square({-2, 3}).HiKnown());
+  // A known bound combined with an unknown one is unknown; a known 0 factor is
+  // a known 0 product.
+  EXPECT_FALSE(Add({0, 1}, Square(unknown)).LoKnown());
+  EXPECT_FALSE(Mul(Square(unknown), {2, 2}).LoKnown());
+  EXPECT_TRUE(Mul({0, 0}, unknown).LoKnown());
+  // 1 / x for x in [1, +inf): its 0 comes from the unknown upper bound.
+  EXPECT_FALSE(Reciprocal({1, kInf}).LoKnown());
+  // A hull or intersection keeps the winning bound's knowledge.
+  EXPECT_TRUE(Intersect(Square(unknown), {1e-5, 1}).LoKnown());
+  EXPECT_FALSE(Hull(Square(unknown), {1, 2}).LoKnown());
+}
+
 TEST(Ranges, ConstantsAreExact) {
   auto input = AnalyzeOk(Frag("", "o = vec4(0.25, -3.0, 1e-5, 7.0);"));
   ShaderAnalysis& a = *input.analysis;
