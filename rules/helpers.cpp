@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "frontend/shader_source.h"
 #include "rules/rules.h"
 
 namespace tierlint {
@@ -76,18 +77,17 @@ SourceLocation LocateInFile(const RuleContext& ctx, const std::string& file, int
     location.column = column;
     return location;
   }
-  const std::string text = ctx.SourceLineText(location.file, line);
-  size_t at = token.empty() ? std::string::npos : text.find(token);
+  const std::string text = ctx.CodeLineText(location.file, line);
+  size_t at = token.empty() ? std::string::npos : FindCallColumn(text, token);
   if (at == std::string::npos) at = text.find_first_not_of(" \t");
   location.column = at == std::string::npos ? 1 : static_cast<int>(at) + 1;
   return location;
 }
 
 int FindSourceLine(const std::string& source, const std::regex& pattern, int* column) {
-  std::istringstream in(source);
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    const std::string code = line.substr(0, line.find("//"));
+  std::istringstream in(BlankComments(source));
+  std::string code;
+  for (int number = 1; std::getline(in, code); ++number) {
     std::smatch m;
     if (std::regex_search(code, m, pattern)) {
       if (column) *column = static_cast<int>(m.position(0)) + 1;

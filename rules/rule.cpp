@@ -6,6 +6,8 @@
 #include <regex>
 #include <sstream>
 
+#include "frontend/shader_source.h"
+
 namespace tierlint {
 
 RuleContext::RuleContext(ShaderAnalysis& analysis, const AnalyzedInput& input,
@@ -30,22 +32,35 @@ double RuleContext::option(const std::string& name) const {
   return 0;
 }
 
-std::string RuleContext::SourceLineText(const std::string& file, int line) const {
-  if (line <= 0) return {};
-  std::string text;
-  if (file.empty() || file == input_.file) {
-    text = input_.source;
-  } else {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-  }
+namespace {
+
+std::string LineOf(const std::string& text, int line) {
   std::istringstream in(text);
   std::string l;
   for (int i = 1; std::getline(in, l); ++i)
     if (i == line) return l;
   return {};
+}
+
+}  // namespace
+
+std::string RuleContext::FileText(const std::string& file) const {
+  if (file.empty() || file == input_.file) return input_.source;
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string RuleContext::SourceLineText(const std::string& file, int line) const {
+  if (line <= 0) return {};
+  return LineOf(FileText(file), line);
+}
+
+std::string RuleContext::CodeLineText(const std::string& file, int line) const {
+  if (line <= 0) return {};
+  // Blanked over the whole file: a block comment can open on an earlier line.
+  return LineOf(BlankComments(FileText(file)), line);
 }
 
 SourceLocation RuleContext::Locate(const ir::SourceLine& line, const std::string& token) const {
@@ -57,12 +72,8 @@ SourceLocation RuleContext::Locate(const ir::SourceLine& line, const std::string
     location.column = static_cast<int>(line.column);
     return location;
   }
-  const std::string text = SourceLineText(location.file, location.line);
-  size_t column = token.empty() ? std::string::npos : text.find(token);
-  // Point at the start of the identifier the token is part of (textureCubeLodEXT).
-  while (column != std::string::npos && column > 0 &&
-         (std::isalnum(static_cast<unsigned char>(text[column - 1])) || text[column - 1] == '_'))
-    --column;
+  const std::string text = CodeLineText(location.file, location.line);
+  size_t column = token.empty() ? std::string::npos : FindCallColumn(text, token);
   if (column == std::string::npos) column = text.find_first_not_of(" \t");
   if (column != std::string::npos) location.column = static_cast<int>(column) + 1;
   return location;

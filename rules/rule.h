@@ -67,10 +67,14 @@ class RuleContext {
   const std::vector<GpuScore>& scores() const { return scores_; }
   double option(const std::string& name) const;
 
-  // A location in the input for an IR source line; the column is found by
-  // searching the line's text for `token` when given (glslang gives none).
+  // A location in the input for an IR source line. glslang gives no columns, so
+  // the column is that of the call of `token` on the line when given (see
+  // FindCallColumn: `pow` is pow(...), not `vec3 power`, never in a comment),
+  // else the line's first code.
   SourceLocation Locate(const ir::SourceLine& line, const std::string& token = "") const;
   std::string SourceLineText(const std::string& file, int line) const;
+  // The line with its comments blanked (BlankComments; columns unchanged).
+  std::string CodeLineText(const std::string& file, int line) const;
   // Where whole-shader findings go: `void main(` in the input file itself
   // (not in an include), else its first line.
   SourceLocation EntryLocation() const;
@@ -80,6 +84,8 @@ class RuleContext {
   std::vector<Finding> TakeFindings() { return std::move(findings_); }
 
  private:
+  std::string FileText(const std::string& file) const;
+
   ShaderAnalysis& analysis_;
   const AnalyzedInput& input_;
   const std::vector<const GpuModel*>& models_;

@@ -41,11 +41,12 @@ bool RunsAtFp16(PrecisionMode mode, bool relaxed);
 std::string Fp16Reason(PrecisionMode mode, bool relaxed);
 
 // A location in `file` ("" = the input) at `line`; the column is `column` when
-// known, else where `token` starts on the line, else its first non-blank.
+// known, else where the call of `token` starts on the line (FindCallColumn),
+// else its first non-blank.
 SourceLocation LocateInFile(const RuleContext& ctx, const std::string& file, int line, int column,
                             const std::string& token = "");
-// The first line (1-based) of `source` where `pattern` matches outside a //
-// comment, 0 when none; the match's column in `column`.
+// The first line (1-based) of `source` where `pattern` matches outside
+// comments, 0 when none; the match's column in `column`.
 int FindSourceLine(const std::string& source, const std::regex& pattern, int* column);
 
 // Where a finding about `line` goes in the input file itself: the line when it

@@ -10,6 +10,7 @@
 #include <glslang/SPIRV/GLSL.std.450.h>
 
 #include "analyses/op_table.h"
+#include "frontend/shader_source.h"
 
 namespace tierlint {
 namespace {
@@ -66,14 +67,17 @@ Fp16Hazards::Fp16Hazards(const ir::Module& module, const ir::Function& function,
                          const ValueRanges& fp16_ranges, const std::string& source_text,
                          const std::string& source_file)
     : module_(module), ranges_(fp16_ranges), source_file_(source_file) {
+  // Columns are searched in the code only: a token or number in a comment
+  // (`/* tierlint: disable-line ... */`, `// 1e-5 is too small`) is no hit.
+  const std::string code = BlankComments(source_text);
   size_t start = 0;
-  while (start <= source_text.size() && !source_text.empty()) {
-    size_t end = source_text.find('\n', start);
-    if (end == std::string::npos) end = source_text.size();
-    std::string line = source_text.substr(start, end - start);
+  while (start <= code.size() && !code.empty()) {
+    size_t end = code.find('\n', start);
+    if (end == std::string::npos) end = code.size();
+    std::string line = code.substr(start, end - start);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     source_lines_.push_back(std::move(line));
-    if (end == source_text.size()) break;
+    if (end == code.size()) break;
     start = end + 1;
   }
   for (const ir::Block& block : function.blocks)
@@ -626,9 +630,7 @@ uint32_t Fp16Hazards::FindColumn(const ir::SourceLine& line, const std::vector<s
     auto file = module_.strings.find(line.file);
     if (file == module_.strings.end() || file->second != source_file_) return 0;
   }
-  std::string text = source_lines_[line.line - 1];
-  const size_t comment = text.find("//");
-  if (comment != std::string::npos) text.resize(comment);
+  const std::string& text = source_lines_[line.line - 1];
   if (number) {
     // Numeric literals on the line whose value is the constant (as a float).
     for (size_t i = 0; i < text.size(); ++i) {
@@ -646,20 +648,14 @@ uint32_t Fp16Hazards::FindColumn(const ir::SourceLine& line, const std::vector<s
   }
   for (const std::string& token : tokens) {
     if (token.empty()) continue;
-    const bool word = IsIdentifierChar(token[0]);
-    for (size_t pos = text.find(token); pos != std::string::npos; pos = text.find(token, pos + 1)) {
-      if (word) {
-        const bool before = pos > 0 && IsIdentifierChar(text[pos - 1]);
-        const bool after =
-            pos + token.size() < text.size() && IsIdentifierChar(text[pos + token.size()]);
-        if (before || after) continue;
-      } else if (token == "/" && pos + 1 < text.size() && text[pos + 1] == '*') {
-        continue;  // a block comment
-      } else if (token == "*" && pos > 0 && text[pos - 1] == '/') {
-        continue;
-      }
-      return static_cast<uint32_t>(pos + 1);
+    if (IsIdentifierChar(token[0])) {
+      // A function: its call, not a variable that contains the name (`power`).
+      const size_t pos = FindCallColumn(text, token);
+      if (pos != std::string::npos) return static_cast<uint32_t>(pos + 1);
+      continue;
     }
+    const size_t pos = text.find(token);
+    if (pos != std::string::npos) return static_cast<uint32_t>(pos + 1);
   }
   return 0;
 }

@@ -119,7 +119,7 @@ class Fp16Hazards {
 
   const ir::Module& module_;
   const ValueRanges& ranges_;
-  std::vector<std::string> source_lines_;
+  std::vector<std::string> source_lines_;  // comments blanked (BlankComments)
   std::string source_file_;
   std::vector<Fp16Hazard> hazards_;
   mutable std::unordered_map<uint64_t, bool> rounded_;  // (id << 6 | component) -> rounded

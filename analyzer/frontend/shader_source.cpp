@@ -136,4 +136,51 @@ VersionDirective FindVersionDirective(const std::string& source) {
   return directive;
 }
 
+std::string BlankComments(const std::string& source) {
+  std::string out = source;
+  for (size_t i = 0; i + 1 < out.size();) {
+    if (out[i] == '/' && out[i + 1] == '/') {
+      for (; i < out.size() && out[i] != '\n'; ++i) out[i] = ' ';
+    } else if (out[i] == '/' && out[i + 1] == '*') {
+      out[i] = out[i + 1] = ' ';
+      for (i += 2; i < out.size(); ++i) {
+        if (out[i] == '*' && i + 1 < out.size() && out[i + 1] == '/') {
+          out[i] = out[i + 1] = ' ';
+          i += 2;
+          break;
+        }
+        if (out[i] != '\n') out[i] = ' ';
+      }
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+bool IsIdentifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+}  // namespace
+
+size_t FindCallColumn(const std::string& code_line, const std::string& name) {
+  if (name.empty()) return std::string::npos;
+  const std::string& text = code_line;
+  for (const bool whole : {true, false}) {
+    for (size_t pos = text.find(name); pos != std::string::npos; pos = text.find(name, pos + 1)) {
+      size_t begin = pos, end = pos + name.size();
+      while (begin > 0 && IsIdentifierChar(text[begin - 1])) --begin;
+      while (end < text.size() && IsIdentifierChar(text[end])) ++end;
+      if (whole && (begin != pos || end != pos + name.size())) continue;
+      // A number such as 1e5 is no identifier.
+      if (std::isdigit(static_cast<unsigned char>(text[begin]))) continue;
+      size_t next = end;
+      while (next < text.size() && (text[next] == ' ' || text[next] == '\t')) ++next;
+      if (next < text.size() && text[next] == '(') return begin;
+    }
+  }
+  return std::string::npos;
+}
+
 }  // namespace tierlint

@@ -39,4 +39,17 @@ struct VersionDirective {
 };
 VersionDirective FindVersionDirective(const std::string& source);
 
+// The source with every comment (`//` to the end of the line, `/* ... */` also
+// across lines) replaced by spaces, line breaks kept: lines and columns of the
+// code are unchanged, and a search for a token cannot land in a comment (a
+// `/* tierlint: disable-line pow-gamma-conversion */` before the call).
+std::string BlankComments(const std::string& source);
+
+// The 0-based column of the call of `name` on one line of code (comments
+// blanked): `name` as a whole identifier followed by optional spaces and `(`
+// (pow(...), not `vec3 power`), else the first identifier that contains `name`
+// and is called (`Lod` finds textureCubeLodEXT(...)), at the identifier's start;
+// std::string::npos when the line calls neither.
+size_t FindCallColumn(const std::string& code_line, const std::string& name);
+
 }  // namespace tierlint

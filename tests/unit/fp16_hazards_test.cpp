@@ -68,6 +68,17 @@ TEST(Fp16, EpsilonOf1em5GuardingADivisorUnderflows) {
   EXPECT_FLOAT_EQ(static_cast<float>(constants[0].constant), 1e-5f);
 }
 
+TEST(Fp16, ColumnsAreNotInComments) {
+  auto input = AnalyzeOk(Frag("", "/* 1e-5 / 2 */ o = vec4(1.0 / max(v.x, 1e-5));"));
+  const Fp16Hazards& h = input.analysis->fp16_hazards();
+  const auto divisors = Of(h, HazardKind::kDivisorUnderflow);
+  ASSERT_EQ(divisors.size(), 1u) << Describe(h);
+  EXPECT_EQ(divisors[0].column, 29u);  // the '/' of the code
+  const auto constants = Of(h, HazardKind::kConstantUnderflow);
+  ASSERT_EQ(constants.size(), 1u) << Describe(h);
+  EXPECT_EQ(constants[0].column, 40u);  // the 1e-5 of the code
+}
+
 TEST(Fp16, EpsilonOf1em4IsFine) {
   auto input = AnalyzeOk(Frag("", "o = vec4(1.0 / max(v.x, 1e-4));"));
   EXPECT_TRUE(input.analysis->fp16_hazards().hazards().empty())

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "frontend/lifting.h"
+#include "frontend/shader_source.h"
 #include "test_util.h"
 
 namespace tierlint {
@@ -100,6 +101,23 @@ TEST(Lifting, VertexAttributesAndVaryings) {
       Stage::kVertex);
   EXPECT_EQ(input.language.version, 100);  // no #version: GLSL ES 1.00
   EXPECT_EQ(input.analysis->profile().longest.alu.Sum().simple, 16);
+}
+
+// Columns of findings come from the source text (glslang gives none): the call,
+// never an identifier that contains the name, never a comment.
+TEST(SourceText, BlankCommentsKeepsLinesAndColumns) {
+  EXPECT_EQ(BlankComments("a /* b\nc */ d // e\nf"), "a     \n     d     \nf");
+}
+
+TEST(SourceText, FindCallColumnFindsTheCall) {
+  EXPECT_EQ(FindCallColumn("  vec3 power = pow(c, vec3(2.2));", "pow"), 15u);
+  EXPECT_EQ(FindCallColumn("  float x = pow (a, b);", "pow"), 12u);
+  EXPECT_EQ(FindCallColumn("  vec3 power = c;", "pow"), std::string::npos);
+  // A name that is part of the called function: its start.
+  EXPECT_EQ(FindCallColumn("  c = textureCubeLodEXT(e, r, 2.0);", "Lod"), 6u);
+  const std::string blanked =
+      BlankComments("/* tierlint: disable-line pow-gamma-conversion */ vec3 d = pow(c, e);");
+  EXPECT_EQ(FindCallColumn(blanked, "pow"), 59u);
 }
 
 TEST(CompileErrors, AreDiagnosticsWithFileAndLine) {
