@@ -11,16 +11,53 @@
 namespace tierlint {
 namespace {
 
-std::vector<std::string> SplitRules(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t\r") + 1);
-    if (!item.empty()) out.push_back(item);
+// The comma-separated names, with each one's 0-based offset in `text`.
+std::vector<std::pair<std::string, size_t>> SplitRules(const std::string& text) {
+  std::vector<std::pair<std::string, size_t>> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const size_t first = text.find_first_not_of(" \t", start);
+    if (first != std::string::npos && first < end) {
+      const size_t last = text.find_last_not_of(" \t\r", end - 1);
+      if (last != std::string::npos && last >= first)
+        out.push_back({text.substr(first, last - first + 1), first});
+    }
+    start = end + 1;
   }
   return out;
+}
+
+// Levenshtein distance, for "did you mean" on a misspelled rule id.
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The rule id nearest to a name that is none, when it is a plausible typo: at
+// most a third of the name's characters (and at least 2) away.
+std::string NearestRuleId(const std::string& name) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, name.size() / 3) + 1;
+  for (const Rule& rule : AllRules()) {
+    const size_t d = EditDistance(name, rule.info.id);
+    if (d < best_distance) {
+      best_distance = d;
+      best = rule.info.id;
+    }
+  }
+  return best;
 }
 
 std::vector<std::string> FileLines(const std::string& file) {
@@ -60,10 +97,14 @@ std::vector<Suppression> ParseSuppressions(const std::string& source, const std:
     Suppression s;
     s.file = file;
     s.line = number;
+    s.column = static_cast<int>(m.position(0)) + 1;
     s.scope = m[1] == "disable-next-line" ? Suppression::Scope::kNextLine
               : m[1] == "disable-line"    ? Suppression::Scope::kLine
                                           : Suppression::Scope::kFile;
-    s.rules = SplitRules(m[2].str());
+    for (const auto& [name, offset] : SplitRules(m[2].str())) {
+      s.rules.push_back(name);
+      s.rule_columns.push_back(static_cast<int>(m.position(2) + offset) + 1);
+    }
     out.push_back(std::move(s));
   }
   return out;
@@ -154,11 +195,29 @@ void FindingSet::ApplySuppressions(std::vector<Suppression>& suppressions) {
   }
   merged_ = std::move(kept);
   for (const Suppression& s : suppressions) {
-    if (s.used) continue;
+    // A name that is no rule can never match: say so at the name, whether or
+    // not the comment's other names suppress something (a typo hides nothing
+    // and would otherwise read as "this rule did not fire here").
+    size_t unknown = 0;
+    for (size_t i = 0; i < s.rules.size(); ++i) {
+      if (FindRule(s.rules[i])) continue;
+      ++unknown;
+      Finding f;
+      f.rule = "unused-suppression";
+      f.severity = Severity::kWarning;
+      const int column = i < s.rule_columns.size() ? s.rule_columns[i] : s.column;
+      f.location = {s.file, s.line, column};
+      f.message = "'" + s.rules[i] + "' is not a tierlint rule";
+      const std::string nearest = NearestRuleId(s.rules[i]);
+      if (!nearest.empty()) f.message += "; did you mean '" + nearest + "'?";
+      f.note = "`tierlint rules` lists the rule ids";
+      Add(f, s.file, "");
+    }
+    if (s.used || (unknown > 0 && unknown == s.rules.size())) continue;
     Finding f;
     f.rule = "unused-suppression";
     f.severity = Severity::kWarning;
-    f.location = {s.file, s.line, 1};
+    f.location = {s.file, s.line, s.column};
     f.message = "this tierlint suppression comment suppresses nothing";
     f.note = s.rules.empty() ? "it names no rule, so it covers all of them"
                              : "it names " + std::to_string(s.rules.size()) + " rule(s)";
@@ -231,8 +290,12 @@ Finding FindingFromJson(const Json& j) {
 }
 
 Json SuppressionToJson(const Suppression& s) {
-  return Json{
-      {"scope", static_cast<int>(s.scope)}, {"rules", s.rules}, {"file", s.file}, {"line", s.line}};
+  return Json{{"scope", static_cast<int>(s.scope)},
+              {"rules", s.rules},
+              {"file", s.file},
+              {"line", s.line},
+              {"column", s.column},
+              {"rule_columns", s.rule_columns}};
 }
 
 Suppression SuppressionFromJson(const Json& j) {
@@ -241,6 +304,8 @@ Suppression SuppressionFromJson(const Json& j) {
   s.rules = j.at("rules").get<std::vector<std::string>>();
   s.file = j.at("file").get<std::string>();
   s.line = j.at("line").get<int>();
+  s.column = j.value("column", 1);
+  s.rule_columns = j.value("rule_columns", std::vector<int>());
   return s;
 }
 

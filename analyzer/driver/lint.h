@@ -20,6 +20,10 @@ struct Suppression {
   std::vector<std::string> rules;  // empty = all
   std::string file;
   int line = 0;  // where the comment is
+  // 1-based column of the `//` and of each name in `rules` (same order), for
+  // findings about the comment itself.
+  int column = 1;
+  std::vector<int> rule_columns;
   mutable bool used = false;
 };
 std::vector<Suppression> ParseSuppressions(const std::string& source, const std::string& file);

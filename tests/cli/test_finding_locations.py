@@ -1,5 +1,6 @@
-"""Where findings point: the call a rule is about, not an identifier that
-contains its name nor a comment before it."""
+"""Where findings point: the call a rule is about (not an identifier that
+contains its name, not a comment before it), and suppression comments whose
+rule names are no rules, at the name."""
 import os
 
 from cli_util import check, finish, run_json, temp_dir
@@ -36,4 +37,14 @@ check([c for c, _ in at("pow-gamma-conversion", 7)] == [16],
 check([c for c, _ in at("pow-gamma-conversion", 8)] == [30],
       f"a pow in a comment before the call is not the call: {at('pow-gamma-conversion', 8)}")
 
+typo = at("unused-suppression", 9)
+check(len(typo) == 1 and typo[0][0] == 29 and
+      typo[0][1] == "'no-such-rule' is not a tierlint rule",
+      f"a name that is no rule is called out at the name: {typo}")
+near = at("unused-suppression", 11)
+check((34, "'pow-gama-conversion' is not a tierlint rule; did you mean 'pow-gamma-conversion'?")
+      in near, f"a near miss gets a suggestion: {near}")
+# The real rule it also names suppresses nothing there either: reported at the comment.
+check((3, "this tierlint suppression comment suppresses nothing") in near and len(near) == 2,
+      f"the comment's other, real rule is still reported unused, at the comment: {near}")
 finish("finding locations")

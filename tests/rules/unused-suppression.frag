@@ -1,6 +1,7 @@
 #version 100
 // Fixture for unused-suppression: a suppression that matches no finding is
-// reported at the comment; one that suppresses something is not.
+// reported at the comment; one that suppresses something is not; a name in it
+// that is no rule id is reported at the name.
 precision mediump float;
 
 uniform sampler2D uAlbedo;
@@ -13,5 +14,8 @@ void main() {
   vec3 squared = c * c;
   // tierlint: disable-next-line pow-gamma-conversion
   vec3 linear = pow(c, vec3(2.2));
-  gl_FragColor = vec4(squared + linear, 1.0);
+  // expect: unused-suppression
+  // tierlint: disable-line no-such-rule
+  vec3 doubled = c + c;
+  gl_FragColor = vec4(squared + linear + doubled, 1.0);
 }
