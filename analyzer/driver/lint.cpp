@@ -83,6 +83,14 @@ bool Covers(const Suppression& s, const Finding& f) {
   return false;
 }
 
+// "variant GAMMA_MODE", "variants (no keyword), GAMMA_MODE".
+std::string VariantList(const std::vector<std::string>& variants) {
+  std::string list;
+  for (const std::string& v : variants)
+    list += (list.empty() ? "" : ", ") + (v.empty() ? std::string("(no keyword)") : v);
+  return (variants.size() == 1 ? "variant " : "variants ") + list;
+}
+
 }  // namespace
 
 std::vector<Suppression> ParseSuppressions(const std::string& source, const std::string& file) {
@@ -160,6 +168,10 @@ void FindingSet::Add(const Finding& finding, const std::string& input_file,
     m->notes[finding.model] = finding.note;
     m->data[finding.model] = finding.data;
   }
+  auto& by_variant = m->variant_notes[finding.model];
+  auto seen = by_variant.find(variant);
+  if (seen == by_variant.end() || input_file < seen->second.first)
+    by_variant[variant] = {input_file, finding.note};
   AddLists(m, input_file, variant);
   m->first.severity = std::max(m->first.severity, finding.severity);
 }
@@ -259,6 +271,23 @@ void FindingSet::AddRendered(const Json& j) {
   }
   Merged* m = Find(f);
   if (!m) return;
+  // The variants each model fires in, with the notes that differ from its
+  // shown one (reports written before these keys existed have neither).
+  const Json other_notes = j.value("other_notes", Json::object());
+  const Json model_variants = j.value("model_variants", Json::object());
+  for (const auto& [model, variants] : model_variants.items()) {
+    auto source = sources.find(model);
+    const std::string input =
+        source == sources.end() ? std::string() : source->at(0).get<std::string>();
+    auto& by_variant = m->variant_notes[model];
+    for (const Json& v : variants) {
+      const std::string variant = v.get<std::string>();
+      std::string note = notes.value(model, "");
+      if (other_notes.contains(model) && other_notes.at(model).contains(variant))
+        note = other_notes.at(model).at(variant).get<std::string>();
+      if (!by_variant.count(variant)) by_variant[variant] = {input, note};
+    }
+  }
   for (const Json& input : j.at("inputs"))
     for (const Json& variant : j.at("variants"))
       AddLists(m, input.get<std::string>(), variant.get<std::string>());
@@ -351,17 +380,41 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
     j["models"] = models;
     j["variants"] = variants;
     j["inputs"] = inputs;
-    // Notes with the same numbers on several models are listed once.
+    // Per model: the variants it fires in, and those whose numbers are the
+    // note shown (the others gave other numbers).
+    Json model_variants = Json::object();
+    Json other_notes = Json::object();
+    std::map<std::string, std::string> attribution;  // model -> " (in variant ...)" or ""
+    const bool several_variants =
+        variants.size() > 1 || (variants.size() == 1 && !variants[0].empty());
+    for (const auto& [model, by_variant] : m->variant_notes) {
+      auto shown = m->notes.find(model);
+      const std::string note = shown == m->notes.end() ? std::string() : shown->second;
+      std::vector<std::string> fires, same, other;
+      for (const auto& [variant, source] : by_variant) {
+        fires.push_back(variant);
+        (source.second == note ? same : other).push_back(variant);
+        if (source.second != note) other_notes[model][variant] = source.second;
+      }
+      model_variants[model] = fires;
+      if (several_variants && same != variants && !same.empty())
+        attribution[model] =
+            "; in " + VariantList(same) +
+            (other.empty() ? std::string() : "; " + VariantList(other) + " gave other numbers");
+    }
+    // Notes with the same numbers from the same variants on several models are
+    // listed once.
     std::vector<std::pair<std::string, std::vector<std::string>>> grouped;
     std::vector<std::string> note_models = models;
     if (note_of.count("")) note_models.insert(note_models.begin(), "");
     for (const std::string& model : note_models) {
       auto n = note_of.find(model);
       if (n == note_of.end()) continue;
+      const std::string text = n->second + attribution[model];
       auto it = std::find_if(grouped.begin(), grouped.end(),
-                             [&](const auto& g) { return g.first == n->second; });
+                             [&](const auto& g) { return g.first == text; });
       if (it == grouped.end())
-        grouped.push_back({n->second, {model}});
+        grouped.push_back({text, {model}});
       else
         it->second.push_back(model);
     }
@@ -380,6 +433,8 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
     for (const auto& [model, where] : m->note_source)
       note_sources[model] = {where.first, where.second};
     j["note_sources"] = note_sources;
+    j["model_variants"] = model_variants;
+    if (!other_notes.empty()) j["other_notes"] = other_notes;
     Json data = Json::object();
     if (models.empty()) {
       data = m->data.count("") ? m->data.at("") : Json::object();

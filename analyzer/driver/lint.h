@@ -41,7 +41,10 @@ class FindingSet {
   // Drops suppressed findings and adds `unused-suppression` findings.
   void ApplySuppressions(std::vector<Suppression>& suppressions);
   // Models are listed in `model_order` (the report's order); variants and
-  // inputs sorted, so the output does not depend on processing order.
+  // inputs sorted, so the output does not depend on processing order. When a
+  // note's numbers do not hold in every variant the finding lists, the note
+  // names the variants they came from ("; in variant GAMMA_MODE"), so text,
+  // JSON and SARIF attribute each number to the variants that gave it.
   Json ToJson(const std::vector<std::string>& model_order) const;
   size_t size() const { return merged_.size(); }
 
@@ -56,6 +59,10 @@ class FindingSet {
     std::map<std::string, std::string> notes;
     std::map<std::string, Json> data;
     std::map<std::string, std::pair<std::string, std::string>> note_source;
+    // Per model: every variant it fires in there, with the (input, note) of
+    // the first input in sorted order, so that each note can name the variants
+    // its numbers came from (a budget exceeded on one GPU in one variant only).
+    std::map<std::string, std::map<std::string, std::pair<std::string, std::string>>> variant_notes;
   };
   Merged* Find(const Finding& finding);
   void AddLists(Merged* m, const std::string& input_file, const std::string& variant);
