@@ -41,18 +41,26 @@ Rule AluTexImbalanceRule() {
                       {"tex_cycles", Number(tex)},
                       {"alu_tex_ratio", Number(score.alu_tex_ratio)},
                       {"balance_point", Number(score.balance_point)}};
-      const std::string numbers = FormatNumber(alu) + " ALU vs " + FormatNumber(tex) +
-                                  " texture cycles; " + FormatNumber(score.alu_tex_ratio) +
-                                  " ALU ops per fetch against a balance of " +
-                                  FormatNumber(score.balance_point);
+      // The note gives the cycles the decision is made on. Ops per fetch
+      // against the balance point (in `data`) can point the other way: a few
+      // complex ops take many cycles each ("1.5 ALU ops per fetch against a
+      // balance of 4" on a math-bound finding).
+      auto numbers = [&](const char* busy, double longer, const char* idle, double shorter) {
+        std::string text = FormatNumber(alu) + " ALU vs " + FormatNumber(tex) +
+                           " texture cycles on the longest path: ";
+        text += shorter > 0 ? std::string(busy) + " takes " + FormatNumber(longer / shorter) +
+                                  "x as long as " + idle
+                            : std::string("no ") + idle + " cycles";
+        return text + " (reported above " + FormatNumber(factor) + "x)";
+      };
       if (m.tier != Tier::kHigh && tex > 0 && alu > factor * tex) {
         ctx.Report(ctx.EntryLocation(),
-                   "math-bound on a low-ALU/TEX GPU: a lookup texture may pay here", &m, numbers,
-                   data);
+                   "math-bound on a low-ALU/TEX GPU: a lookup texture may pay here", &m,
+                   numbers("ALU", alu, "texture", tex), data);
       } else if (m.tier == Tier::kHigh && tex > factor * alu) {
         ctx.Report(ctx.EntryLocation(),
                    "fetch-bound on a high-ALU/TEX GPU: reduce texture fetches, math is cheaper", &m,
-                   numbers, data);
+                   numbers("texture", tex, "ALU", alu), data);
       }
     }
   };
