@@ -1,9 +1,39 @@
 // complex-op-pressure: transcendental ops (RCP, RSQ, EXP, LOG, SIN...) are the
 // expensive ones: PowerVR G6x00 issues one per cycle beside many simple ops, and
 // elsewhere each one is latency.
+#include <glslang/SPIRV/GLSL.std.450.h>
+
 #include "rules/rules.h"
 
 namespace tierlint {
+namespace {
+
+// Advice for the ops that are there: the GGX remark answers a specular
+// pow(NoH, shininess) (normalized Blinn-Phong: RCP + LOG + EXP), not a gamma
+// pow(c, 2.2), nor exp2/log2 written out, nor a shader of divisions or rsqs.
+std::string Advice(ShaderAnalysis& analysis, const AluWork& longest) {
+  auto count = [&](ComplexOp op) { return longest.complex[static_cast<size_t>(op)]; };
+  if (count(ComplexOp::kExp) + count(ComplexOp::kLog) > 0) {
+    const ir::Module& module = analysis.module();
+    bool gamma_pow = false, other_pow = false;
+    for (const ir::Block& block : analysis.entry().blocks)
+      for (const ir::Instruction& instruction : block.instructions) {
+        if (!module.IsGlslStd450(instruction) || instruction.ext_opcode != GLSLstd450Pow) continue;
+        (IsGammaPow(module, instruction) ? gamma_pow : other_pow) = true;
+      }
+    if (other_pow) return "exp/log (pow) are avoidable: GGX needs only one shared RCP";
+    if (gamma_pow) return "the gamma pow() is avoidable: gamma 2.0 (x*x, sqrt) or sRGB";
+    return "exp/log are avoidable: fit the curve with a polynomial or a lookup";
+  }
+  const double divisions = count(ComplexOp::kRcp);
+  const double roots = count(ComplexOp::kRsq) + count(ComplexOp::kSqrt);
+  const double trig = count(ComplexOp::kSinCos);
+  if (divisions >= roots && divisions >= trig) return "share one division between terms";
+  if (roots >= trig) return "normalize each vector once and reuse its length";
+  return "move sin/cos to the vertex shader or a lookup";
+}
+
+}  // namespace
 
 Rule ComplexOpPressureRule() {
   Rule rule;
@@ -38,13 +68,8 @@ Rule ComplexOpPressureRule() {
         breakdown += std::string(breakdown.empty() ? "" : ", ") +
                      ComplexOpName(static_cast<ComplexOp>(k)) + " " +
                      FormatNumber(longest.complex[k]);
-    const double exp_log = longest.complex[static_cast<size_t>(ComplexOp::kExp)] +
-                           longest.complex[static_cast<size_t>(ComplexOp::kLog)];
     const std::string message =
-        exp_log > 0
-            ? "complex ops dominate the ALU time; exp/log (pow) are avoidable: GGX needs only "
-              "one shared RCP"
-            : "complex ops dominate the ALU time; share one division between terms";
+        "complex ops dominate the ALU time; " + Advice(ctx.analysis(), longest);
     for (const GpuScore& score : ctx.scores()) {
       if (score.longest.alu <= 0) continue;
       const double share = 100.0 * score.longest.alu_complex / score.longest.alu;

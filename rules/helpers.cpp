@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <map>
 
+#include <glslang/SPIRV/GLSL.std.450.h>
+
 #include "frontend/shader_source.h"
 #include "rules/rules.h"
 
@@ -141,6 +143,44 @@ std::string Fp16OpPhrase(const std::string& op) {
 
 const char* RegisterUnit(const StageModel& stage) {
   return stage.registers.vec4_granularity ? "vec4 registers" : "32-bit registers";
+}
+
+namespace {
+
+bool IsGammaExponent(double e) {
+  return std::fabs(e - 2.2) < 0.05 || std::fabs(e - 1.0 / 2.2) < 0.01 ||
+         std::fabs(e - 2.4) < 0.01 || std::fabs(e - 1.0 / 2.4) < 0.01;
+}
+
+// The exponent when it is a constant (scalar, or a composite of equal values).
+bool ConstantExponent(const ir::Module& module, ir::Id id, double* value) {
+  const ir::Constant* c = module.constant(id);
+  if (!c) return false;
+  if (!c->is_composite) {
+    *value = c->value;
+    return true;
+  }
+  if (c->constituents.empty()) return false;
+  double first = 0;
+  if (!ConstantExponent(module, c->constituents[0], &first)) return false;
+  for (ir::Id part : c->constituents) {
+    double v = 0;
+    if (!ConstantExponent(module, part, &v) || v != first) return false;
+  }
+  *value = first;
+  return true;
+}
+
+}  // namespace
+
+bool IsGammaPow(const ir::Module& module, const ir::Instruction& instruction, double* exponent) {
+  if (!module.IsGlslStd450(instruction) || instruction.ext_opcode != GLSLstd450Pow ||
+      instruction.operands.size() < 2)
+    return false;
+  double e = 0;
+  if (!ConstantExponent(module, instruction.operands[1], &e) || !IsGammaExponent(e)) return false;
+  if (exponent) *exponent = e;
+  return true;
 }
 
 void CheckFp16Hazards(RuleContext& ctx, HazardKind kind,

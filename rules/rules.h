@@ -30,6 +30,11 @@ const StageModel* StageModelFor(const GpuModel& model, Stage stage);
 // significant digits).
 std::string FormatConstant(double value);
 
+// True for pow(x, e) with a constant gamma exponent e (2.2, 1/2.2, 2.4, 1/2.4;
+// scalar or a splat), which goes in `exponent`.
+bool IsGammaPow(const ir::Module& module, const ir::Instruction& instruction,
+                double* exponent = nullptr);
+
 // The score of the shader on `model` (null when the model was not scored).
 const GpuScore* ScoreFor(const RuleContext& ctx, const GpuModel& model);
 

@@ -1,6 +1,7 @@
 """Notes and advice follow what caused the finding: alu-tex-imbalance's note
 gives the cycles it decided on (not ops per fetch, which can point the other
-way)."""
+way), and complex-op-pressure's advice names the ops that are there (the GGX
+remark answers a specular pow, not a gamma pow or exp2/log2 written out)."""
 import os
 import re
 
@@ -34,4 +35,20 @@ for f in imbalance:
             alu, tex = float(m.group(1)), float(m.group(2))
             check(alu > tex if math_bound else tex > alu,
                   f"{model}: the note's cycles support {f['message']!r}: {note!r}")
+messages = {f["message"] for f in findings if f["rule"] == "complex-op-pressure"}
+check(messages and not any("GGX" in m or "pow" in m for m in messages),
+      f"exp2/log2 written out get no pow/GGX advice: {messages}")
+
+findings = lint("gamma.frag", "  vec3 c = texture2D(uA, vUV).rgb;\n"
+                "  gl_FragColor = vec4(pow(c, vec3(2.2)) + pow(c, vec3(1.0 / 2.2)), 1.0);")
+messages = {f["message"] for f in findings if f["rule"] == "complex-op-pressure"}
+check(messages and all("gamma" in m and "GGX" not in m for m in messages),
+      f"a gamma pow gets gamma advice, not GGX's: {messages}")
+
+findings = lint("specular.frag", "  float n = texture2D(uB, vUV).r * 64.0;\n"
+                "  float NoH = texture2D(uA, vUV).r;\n"
+                "  gl_FragColor = vec4(pow(NoH, n) * pow(NoH * 0.5, n + 1.0));")
+messages = {f["message"] for f in findings if f["rule"] == "complex-op-pressure"}
+check(messages and all("GGX" in m for m in messages),
+      f"a specular pow(NoH, n) keeps the GGX advice: {messages}")
 finish("rule advice")
