@@ -82,7 +82,8 @@ SourceLocation RuleContext::Locate(const ir::SourceLine& line, const std::string
 SourceLocation RuleContext::EntryLocation() const {
   static const std::regex kMain(R"(\bvoid\s+main\s*\()");
   SourceLocation location{input_.file, 1, 1};
-  std::istringstream in(input_.source);
+  // Not a `void main() {` in a comment (an old version kept above the new).
+  std::istringstream in(BlankComments(input_.source));
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     std::smatch m;

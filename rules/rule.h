@@ -76,7 +76,7 @@ class RuleContext {
   // The line with its comments blanked (BlankComments; columns unchanged).
   std::string CodeLineText(const std::string& file, int line) const;
   // Where whole-shader findings go: `void main(` in the input file itself
-  // (not in an include), else its first line.
+  // (not in an include, not in a comment), else its first line.
   SourceLocation EntryLocation() const;
 
   void Report(SourceLocation location, std::string message, const GpuModel* model = nullptr,

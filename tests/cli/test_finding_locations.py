@@ -12,6 +12,9 @@ with open(shader, "w") as f:
 precision mediump float;
 uniform sampler2D uAlbedo;
 varying vec2 vUV;
+/* The old version:
+void main() { gl_FragColor = vec4(1.0); }
+*/
 void main() {
   vec3 c = texture2D(uAlbedo, vUV).rgb;
   vec3 power = pow(c, vec3(2.2));
@@ -32,16 +35,19 @@ def at(rule, line):
     return [(f["column"], f["message"]) for f in findings if f["rule"] == rule and f["line"] == line]
 
 
-check([c for c, _ in at("pow-gamma-conversion", 7)] == [16],
-      f"pow() is reported at the call, not at `power`: {at('pow-gamma-conversion', 7)}")
-check([c for c, _ in at("pow-gamma-conversion", 8)] == [30],
-      f"a pow in a comment before the call is not the call: {at('pow-gamma-conversion', 8)}")
+whole = [(f["line"], f["column"]) for f in findings if f["rule"] == "alu-tex-imbalance"]
+check(whole and all(w == (8, 1) for w in whole),
+      f"whole-shader findings go to main(), not to one in a comment: {whole}")
+check([c for c, _ in at("pow-gamma-conversion", 10)] == [16],
+      f"pow() is reported at the call, not at `power`: {at('pow-gamma-conversion', 10)}")
+check([c for c, _ in at("pow-gamma-conversion", 11)] == [30],
+      f"a pow in a comment before the call is not the call: {at('pow-gamma-conversion', 11)}")
 
-typo = at("unused-suppression", 9)
+typo = at("unused-suppression", 12)
 check(len(typo) == 1 and typo[0][0] == 29 and
       typo[0][1] == "'no-such-rule' is not a tierlint rule",
       f"a name that is no rule is called out at the name: {typo}")
-near = at("unused-suppression", 11)
+near = at("unused-suppression", 14)
 check((34, "'pow-gama-conversion' is not a tierlint rule; did you mean 'pow-gamma-conversion'?")
       in near, f"a near miss gets a suggestion: {near}")
 # The real rule it also names suppresses nothing there either: reported at the comment.
