@@ -1,7 +1,6 @@
 #include "rules/rule.h"
 
 #include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <regex>
 #include <sstream>

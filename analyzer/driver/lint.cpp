@@ -384,7 +384,7 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
     // note shown (the others gave other numbers).
     Json model_variants = Json::object();
     Json other_notes = Json::object();
-    std::map<std::string, std::string> attribution;  // model -> " (in variant ...)" or ""
+    std::map<std::string, std::string> attribution;  // model -> "; in variant ..." or ""
     const bool several_variants =
         variants.size() > 1 || (variants.size() == 1 && !variants[0].empty());
     for (const auto& [model, by_variant] : m->variant_notes) {
