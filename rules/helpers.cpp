@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <map>
 
+#include <glslang/SPIRV/GLSL.std.450.h>
+
+#include "frontend/shader_source.h"
 #include "rules/rules.h"
 
 namespace tierlint {
@@ -76,18 +79,17 @@ SourceLocation LocateInFile(const RuleContext& ctx, const std::string& file, int
     location.column = column;
     return location;
   }
-  const std::string text = ctx.SourceLineText(location.file, line);
-  size_t at = token.empty() ? std::string::npos : text.find(token);
+  const std::string text = ctx.CodeLineText(location.file, line);
+  size_t at = token.empty() ? std::string::npos : FindCallColumn(text, token);
   if (at == std::string::npos) at = text.find_first_not_of(" \t");
   location.column = at == std::string::npos ? 1 : static_cast<int>(at) + 1;
   return location;
 }
 
 int FindSourceLine(const std::string& source, const std::regex& pattern, int* column) {
-  std::istringstream in(source);
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    const std::string code = line.substr(0, line.find("//"));
+  std::istringstream in(BlankComments(source));
+  std::string code;
+  for (int number = 1; std::getline(in, code); ++number) {
     std::smatch m;
     if (std::regex_search(code, m, pattern)) {
       if (column) *column = static_cast<int>(m.position(0)) + 1;
@@ -141,6 +143,44 @@ std::string Fp16OpPhrase(const std::string& op) {
 
 const char* RegisterUnit(const StageModel& stage) {
   return stage.registers.vec4_granularity ? "vec4 registers" : "32-bit registers";
+}
+
+namespace {
+
+bool IsGammaExponent(double e) {
+  return std::fabs(e - 2.2) < 0.05 || std::fabs(e - 1.0 / 2.2) < 0.01 ||
+         std::fabs(e - 2.4) < 0.01 || std::fabs(e - 1.0 / 2.4) < 0.01;
+}
+
+// The exponent when it is a constant (scalar, or a composite of equal values).
+bool ConstantExponent(const ir::Module& module, ir::Id id, double* value) {
+  const ir::Constant* c = module.constant(id);
+  if (!c) return false;
+  if (!c->is_composite) {
+    *value = c->value;
+    return true;
+  }
+  if (c->constituents.empty()) return false;
+  double first = 0;
+  if (!ConstantExponent(module, c->constituents[0], &first)) return false;
+  for (ir::Id part : c->constituents) {
+    double v = 0;
+    if (!ConstantExponent(module, part, &v) || v != first) return false;
+  }
+  *value = first;
+  return true;
+}
+
+}  // namespace
+
+bool IsGammaPow(const ir::Module& module, const ir::Instruction& instruction, double* exponent) {
+  if (!module.IsGlslStd450(instruction) || instruction.ext_opcode != GLSLstd450Pow ||
+      instruction.operands.size() < 2)
+    return false;
+  double e = 0;
+  if (!ConstantExponent(module, instruction.operands[1], &e) || !IsGammaExponent(e)) return false;
+  if (exponent) *exponent = e;
+  return true;
 }
 
 void CheckFp16Hazards(RuleContext& ctx, HazardKind kind,

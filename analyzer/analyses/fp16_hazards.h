@@ -38,6 +38,8 @@
 //
 // Values of unknown range (a varying or uniform without a user range) give no
 // evidence: a divisor or term whose interval is (-inf, +inf) is not reported,
+// nor a divisor whose 0 only comes from clipping an unknown value (abs(x),
+// x * x, sqrt(x) of an unannotated varying: see Interval::lo_known),
 // and an overflow is only reported where every operand is bounded. Dedupe: one
 // hazard per (kind, file, line), keeping the worst interval (for cancellations,
 // one that feeds a divisor first).
@@ -117,7 +119,7 @@ class Fp16Hazards {
 
   const ir::Module& module_;
   const ValueRanges& ranges_;
-  std::vector<std::string> source_lines_;
+  std::vector<std::string> source_lines_;  // comments blanked (BlankComments)
   std::string source_file_;
   std::vector<Fp16Hazard> hazards_;
   mutable std::unordered_map<uint64_t, bool> rounded_;  // (id << 6 | component) -> rounded

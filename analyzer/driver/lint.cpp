@@ -11,16 +11,53 @@
 namespace tierlint {
 namespace {
 
-std::vector<std::string> SplitRules(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t\r") + 1);
-    if (!item.empty()) out.push_back(item);
+// The comma-separated names, with each one's 0-based offset in `text`.
+std::vector<std::pair<std::string, size_t>> SplitRules(const std::string& text) {
+  std::vector<std::pair<std::string, size_t>> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const size_t first = text.find_first_not_of(" \t", start);
+    if (first != std::string::npos && first < end) {
+      const size_t last = text.find_last_not_of(" \t\r", end - 1);
+      if (last != std::string::npos && last >= first)
+        out.push_back({text.substr(first, last - first + 1), first});
+    }
+    start = end + 1;
   }
   return out;
+}
+
+// Levenshtein distance, for "did you mean" on a misspelled rule id.
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The rule id nearest to a name that is none, when it is a plausible typo: at
+// most a third of the name's characters (and at least 2) away.
+std::string NearestRuleId(const std::string& name) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, name.size() / 3) + 1;
+  for (const Rule& rule : AllRules()) {
+    const size_t d = EditDistance(name, rule.info.id);
+    if (d < best_distance) {
+      best_distance = d;
+      best = rule.info.id;
+    }
+  }
+  return best;
 }
 
 std::vector<std::string> FileLines(const std::string& file) {
@@ -46,6 +83,14 @@ bool Covers(const Suppression& s, const Finding& f) {
   return false;
 }
 
+// "variant GAMMA_MODE", "variants (no keyword), GAMMA_MODE".
+std::string VariantList(const std::vector<std::string>& variants) {
+  std::string list;
+  for (const std::string& v : variants)
+    list += (list.empty() ? "" : ", ") + (v.empty() ? std::string("(no keyword)") : v);
+  return (variants.size() == 1 ? "variant " : "variants ") + list;
+}
+
 }  // namespace
 
 std::vector<Suppression> ParseSuppressions(const std::string& source, const std::string& file) {
@@ -60,10 +105,14 @@ std::vector<Suppression> ParseSuppressions(const std::string& source, const std:
     Suppression s;
     s.file = file;
     s.line = number;
+    s.column = static_cast<int>(m.position(0)) + 1;
     s.scope = m[1] == "disable-next-line" ? Suppression::Scope::kNextLine
               : m[1] == "disable-line"    ? Suppression::Scope::kLine
                                           : Suppression::Scope::kFile;
-    s.rules = SplitRules(m[2].str());
+    for (const auto& [name, offset] : SplitRules(m[2].str())) {
+      s.rules.push_back(name);
+      s.rule_columns.push_back(static_cast<int>(m.position(2) + offset) + 1);
+    }
     out.push_back(std::move(s));
   }
   return out;
@@ -119,6 +168,10 @@ void FindingSet::Add(const Finding& finding, const std::string& input_file,
     m->notes[finding.model] = finding.note;
     m->data[finding.model] = finding.data;
   }
+  auto& by_variant = m->variant_notes[finding.model];
+  auto seen = by_variant.find(variant);
+  if (seen == by_variant.end() || input_file < seen->second.first)
+    by_variant[variant] = {input_file, finding.note};
   AddLists(m, input_file, variant);
   m->first.severity = std::max(m->first.severity, finding.severity);
 }
@@ -154,11 +207,29 @@ void FindingSet::ApplySuppressions(std::vector<Suppression>& suppressions) {
   }
   merged_ = std::move(kept);
   for (const Suppression& s : suppressions) {
-    if (s.used) continue;
+    // A name that is no rule can never match: say so at the name, whether or
+    // not the comment's other names suppress something (a typo hides nothing
+    // and would otherwise read as "this rule did not fire here").
+    size_t unknown = 0;
+    for (size_t i = 0; i < s.rules.size(); ++i) {
+      if (FindRule(s.rules[i])) continue;
+      ++unknown;
+      Finding f;
+      f.rule = "unused-suppression";
+      f.severity = Severity::kWarning;
+      const int column = i < s.rule_columns.size() ? s.rule_columns[i] : s.column;
+      f.location = {s.file, s.line, column};
+      f.message = "'" + s.rules[i] + "' is not a tierlint rule";
+      const std::string nearest = NearestRuleId(s.rules[i]);
+      if (!nearest.empty()) f.message += "; did you mean '" + nearest + "'?";
+      f.note = "`tierlint rules` lists the rule ids";
+      Add(f, s.file, "");
+    }
+    if (s.used || (unknown > 0 && unknown == s.rules.size())) continue;
     Finding f;
     f.rule = "unused-suppression";
     f.severity = Severity::kWarning;
-    f.location = {s.file, s.line, 1};
+    f.location = {s.file, s.line, s.column};
     f.message = "this tierlint suppression comment suppresses nothing";
     f.note = s.rules.empty() ? "it names no rule, so it covers all of them"
                              : "it names " + std::to_string(s.rules.size()) + " rule(s)";
@@ -200,6 +271,23 @@ void FindingSet::AddRendered(const Json& j) {
   }
   Merged* m = Find(f);
   if (!m) return;
+  // The variants each model fires in, with the notes that differ from its
+  // shown one (reports written before these keys existed have neither).
+  const Json other_notes = j.value("other_notes", Json::object());
+  const Json model_variants = j.value("model_variants", Json::object());
+  for (const auto& [model, variants] : model_variants.items()) {
+    auto source = sources.find(model);
+    const std::string input =
+        source == sources.end() ? std::string() : source->at(0).get<std::string>();
+    auto& by_variant = m->variant_notes[model];
+    for (const Json& v : variants) {
+      const std::string variant = v.get<std::string>();
+      std::string note = notes.value(model, "");
+      if (other_notes.contains(model) && other_notes.at(model).contains(variant))
+        note = other_notes.at(model).at(variant).get<std::string>();
+      if (!by_variant.count(variant)) by_variant[variant] = {input, note};
+    }
+  }
   for (const Json& input : j.at("inputs"))
     for (const Json& variant : j.at("variants"))
       AddLists(m, input.get<std::string>(), variant.get<std::string>());
@@ -231,8 +319,12 @@ Finding FindingFromJson(const Json& j) {
 }
 
 Json SuppressionToJson(const Suppression& s) {
-  return Json{
-      {"scope", static_cast<int>(s.scope)}, {"rules", s.rules}, {"file", s.file}, {"line", s.line}};
+  return Json{{"scope", static_cast<int>(s.scope)},
+              {"rules", s.rules},
+              {"file", s.file},
+              {"line", s.line},
+              {"column", s.column},
+              {"rule_columns", s.rule_columns}};
 }
 
 Suppression SuppressionFromJson(const Json& j) {
@@ -241,6 +333,8 @@ Suppression SuppressionFromJson(const Json& j) {
   s.rules = j.at("rules").get<std::vector<std::string>>();
   s.file = j.at("file").get<std::string>();
   s.line = j.at("line").get<int>();
+  s.column = j.value("column", 1);
+  s.rule_columns = j.value("rule_columns", std::vector<int>());
   return s;
 }
 
@@ -286,17 +380,41 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
     j["models"] = models;
     j["variants"] = variants;
     j["inputs"] = inputs;
-    // Notes with the same numbers on several models are listed once.
+    // Per model: the variants it fires in, and those whose numbers are the
+    // note shown (the others gave other numbers).
+    Json model_variants = Json::object();
+    Json other_notes = Json::object();
+    std::map<std::string, std::string> attribution;  // model -> "; in variant ..." or ""
+    const bool several_variants =
+        variants.size() > 1 || (variants.size() == 1 && !variants[0].empty());
+    for (const auto& [model, by_variant] : m->variant_notes) {
+      auto shown = m->notes.find(model);
+      const std::string note = shown == m->notes.end() ? std::string() : shown->second;
+      std::vector<std::string> fires, same, other;
+      for (const auto& [variant, source] : by_variant) {
+        fires.push_back(variant);
+        (source.second == note ? same : other).push_back(variant);
+        if (source.second != note) other_notes[model][variant] = source.second;
+      }
+      model_variants[model] = fires;
+      if (several_variants && same != variants && !same.empty())
+        attribution[model] =
+            "; in " + VariantList(same) +
+            (other.empty() ? std::string() : "; " + VariantList(other) + " gave other numbers");
+    }
+    // Notes with the same numbers from the same variants on several models are
+    // listed once.
     std::vector<std::pair<std::string, std::vector<std::string>>> grouped;
     std::vector<std::string> note_models = models;
     if (note_of.count("")) note_models.insert(note_models.begin(), "");
     for (const std::string& model : note_models) {
       auto n = note_of.find(model);
       if (n == note_of.end()) continue;
+      const std::string text = n->second + attribution[model];
       auto it = std::find_if(grouped.begin(), grouped.end(),
-                             [&](const auto& g) { return g.first == n->second; });
+                             [&](const auto& g) { return g.first == text; });
       if (it == grouped.end())
-        grouped.push_back({n->second, {model}});
+        grouped.push_back({text, {model}});
       else
         it->second.push_back(model);
     }
@@ -315,6 +433,8 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
     for (const auto& [model, where] : m->note_source)
       note_sources[model] = {where.first, where.second};
     j["note_sources"] = note_sources;
+    j["model_variants"] = model_variants;
+    if (!other_notes.empty()) j["other_notes"] = other_notes;
     Json data = Json::object();
     if (models.empty()) {
       data = m->data.count("") ? m->data.at("") : Json::object();

@@ -68,6 +68,17 @@ TEST(Fp16, EpsilonOf1em5GuardingADivisorUnderflows) {
   EXPECT_FLOAT_EQ(static_cast<float>(constants[0].constant), 1e-5f);
 }
 
+TEST(Fp16, ColumnsAreNotInComments) {
+  auto input = AnalyzeOk(Frag("", "/* 1e-5 / 2 */ o = vec4(1.0 / max(v.x, 1e-5));"));
+  const Fp16Hazards& h = input.analysis->fp16_hazards();
+  const auto divisors = Of(h, HazardKind::kDivisorUnderflow);
+  ASSERT_EQ(divisors.size(), 1u) << Describe(h);
+  EXPECT_EQ(divisors[0].column, 29u);  // the '/' of the code
+  const auto constants = Of(h, HazardKind::kConstantUnderflow);
+  ASSERT_EQ(constants.size(), 1u) << Describe(h);
+  EXPECT_EQ(constants[0].column, 40u);  // the 1e-5 of the code
+}
+
 TEST(Fp16, EpsilonOf1em4IsFine) {
   auto input = AnalyzeOk(Frag("", "o = vec4(1.0 / max(v.x, 1e-4));"));
   EXPECT_TRUE(input.analysis->fp16_hazards().hazards().empty())
@@ -112,6 +123,24 @@ TEST(Fp16, UnknownValuesGiveNoEvidence) {
       AnalyzeOk(Frag("uniform float u;", "o = vec4(1.0 / v.x, inversesqrt(u), normalize(v.yzw));"));
   EXPECT_TRUE(input.analysis->fp16_hazards().hazards().empty())
       << Describe(input.analysis->fp16_hazards());
+}
+
+TEST(Fp16, ClippedUnknownValuesGiveNoEvidence) {
+  // abs(), squares and sqrt() of an unknown varying are [0, +inf]: the 0 is
+  // where the unknown range crosses 0, not a sign that the value gets there.
+  auto input = AnalyzeOk(Frag("uniform float u;",
+                              "o = vec4(1.0 / abs(v.x), 1.0 / (v.y * v.y), inversesqrt(abs(u)),"
+                              " 1.0 / (2.0 * sqrt(v.w)));"));
+  EXPECT_EQ(input.analysis->fp16_hazards().Count(HazardKind::kDivisorUnderflow), 0u)
+      << Describe(input.analysis->fp16_hazards());
+}
+
+TEST(Fp16, TheGuardOfAClippedUnknownValueIsEvidence) {
+  // The code's own floor, 1e-5, is 0 at FP16 whatever v.x is.
+  auto input = AnalyzeOk(Frag("", "o = vec4(1.0 / max(abs(v.x), 1e-5));"));
+  const auto divisors = Of(input.analysis->fp16_hazards(), HazardKind::kDivisorUnderflow);
+  ASSERT_EQ(divisors.size(), 1u) << Describe(input.analysis->fp16_hazards());
+  EXPECT_EQ(divisors[0].range.lo, 0);
 }
 
 TEST(Fp16, SubnormalConstantInArithmetic) {
