@@ -66,7 +66,7 @@ std::string Table(const Json& report, const std::string& title, Cell cell) {
     }
     const Json& gpus = input.at("gpus");
     for (size_t i = 0; i < gpus.size() && i < widths.size(); ++i)
-      out += Pad(cell(gpus[i]), widths[i], true);
+      out += Pad(cell(input, gpus[i]), widths[i], true);
     out += "\n";
   }
   return out;
@@ -75,10 +75,16 @@ std::string Table(const Json& report, const std::string& title, Cell cell) {
 }  // namespace
 
 std::string RenderMatrix(const Json& report) {
-  std::string out = Table(report, "cycles/fragment", [](const Json& g) {
+  bool any_inexact = false;
+  std::string out = Table(report, "cycles/fragment", [&](const Json& input, const Json& g) {
     const Json& longest = g.at("cycles").at("longest");
     std::string cell = Fixed(longest.at("total").get<double>(), 1) +
                        BoundLetter(longest.at("bound").get<std::string>());
+    // A loop of unknown trip count is counted once: the number is a floor.
+    if (input.contains("profile") && !input.at("profile").value("longest_exact", true)) {
+      cell += "+";
+      any_inexact = true;
+    }
     if (g.contains("unsupported") && !g.at("unsupported").is_null()) return cell + "x";
     if (!g.at("budget").is_null() && !g.at("budget").at("pass").get<bool>()) cell += "!";
     return cell;
@@ -87,11 +93,13 @@ std::string RenderMatrix(const Json& report) {
       "\nlongest-path cycles per fragment (per vertex for .vert) on one core; A = ALU-bound,\n"
       "T = texture-bound, V = varying-bound; ! = over the tier budget; x = the GPU cannot run\n"
       "the shader (gpus[].unsupported says why)\n";
+  if (any_inexact)
+    out += "+ = at least: a loop with an unknown trip count is counted as one iteration\n";
   return out;
 }
 
 std::string RenderBaselineTable(const Json& report) {
-  std::string out = Table(report, "% of baseline", [](const Json& g) {
+  std::string out = Table(report, "% of baseline", [](const Json&, const Json& g) {
     if (!g.contains("percent_of_baseline")) return std::string("-");
     const bool unsupported = g.contains("unsupported") && !g.at("unsupported").is_null();
     return Fixed(g.at("percent_of_baseline").get<double>(), 0) + "% " +
@@ -102,7 +110,7 @@ std::string RenderBaselineTable(const Json& report) {
          "the shader as written (GLSL ES 3.00 on OpenGL ES 2.0, or an explicit-LOD cube read\n"
          "without GL_EXT_shader_texture_lod): the cost of a port\n";
   out += "\nregisters (peak, model units) / threads in flight\n";
-  out += Table(report, "registers", [](const Json& g) {
+  out += Table(report, "registers", [](const Json&, const Json& g) {
     std::string cell = Fixed(g.at("registers").at("peak").get<double>(), 0);
     if (g.at("occupancy").at("threads").get<int>() > 0)
       cell += "/" + std::to_string(g.at("occupancy").at("threads").get<int>());

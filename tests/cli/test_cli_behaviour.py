@@ -252,6 +252,18 @@ with open(readonly, "w") as f:
 rc, _, err = run("analyze", good, "-o", os.path.join(readonly, "x"))
 check(rc == 2 and "Not a directory" in err, f"-o under a file gives the system's reason: {err!r}")
 
+# A loop of unknown trip count is counted once: the matrix marks the number a floor.
+loop = os.path.join(tmp, "loop.frag")
+with open(loop, "w") as f:
+    f.write("#version 300 es\nprecision mediump float;\nuniform int uN;\nuniform sampler2D uT;\n"
+            "in vec2 v;\nout vec4 o;\nvoid main() {\n  vec4 c = vec4(0.0);\n"
+            "  for (int i = 0; i < uN; ++i) c += texture(uT, v * float(i));\n  o = c;\n}\n")
+rc, out_text, _ = run("analyze", loop, epsilon, "--gpu", "g6x30")
+rows = {line.split()[0]: line.split()[1] for line in out_text.splitlines()[1:3]}
+check(rows.get(loop, "").endswith("+") and not rows.get(epsilon, "+").endswith("+") and
+      "+ = at least: a loop with an unknown trip count" in out_text,
+      f"the matrix marks a cost with an unknown-trip loop as a floor: {out_text!r}")
+
 # Determinism: the same input gives byte-identical output.
 outputs = [run("analyze", "shaders", "--format", "json")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
