@@ -415,7 +415,10 @@ int RunHtml(const std::string& path, const std::string& output, const std::strin
   HtmlOptions options;
   options.source_root = source_root;
   if (!WriteOutput(output, RenderHtml(*report, options))) return kExitBadInput;
-  return kExitOk;
+  // The page is written either way (it shows the failed inputs); the status and
+  // stderr say what the run said, as `render` does.
+  PrintDiagnostics(ReportDiagnostics(*report));
+  return ReportHasFailures(*report) ? kExitBadInput : kExitOk;
 }
 
 bool UseColor(const std::string& mode) {

@@ -155,6 +155,10 @@ for fmt in ("text", "matrix", "sarif"):
     rc, _, err = run("render", saved, "--format", fmt)
     check(rc == 2, f"render --format {fmt} of a report with a failed input exits 2 (got {rc})")
     check(err == run_err, f"render --format {fmt} prints the run's diagnostics:\n{err}\nwanted:\n{run_err}")
+page = os.path.join(tmp, "failed.html")
+rc, _, err = run("html", saved, "-o", page)
+check(rc == 2 and err == run_err and os.path.getsize(page) > 0,
+      f"html of a report with a failed input writes the page, says what failed, exits 2 ({rc})")
 clean = os.path.join(tmp, "clean.json")
 run("lint", good, "--format", "json", "--fail-on", "never", "-o", clean, check_rc=0)
 rc, _, err = run("render", clean)
