@@ -94,8 +94,10 @@ std::string VariantList(const std::vector<std::string>& variants) {
 }  // namespace
 
 std::vector<Suppression> ParseSuppressions(const std::string& source, const std::string& file) {
+  // `// tierlint: ...` to the end of the line, or `/* tierlint: ... */` (a block
+  // comment in front of code on the same line, or in a macro body).
   static const std::regex kComment(
-      R"(//\s*tierlint:\s*(disable-next-line|disable-line|disable)\b([^\n]*))");
+      R"((?://|/\*)\s*tierlint:\s*(disable-next-line|disable-line|disable)\b(.*?)(?:\*/|$))");
   std::vector<Suppression> out;
   std::istringstream in(source);
   std::string line;

@@ -23,7 +23,8 @@ void main() {
   vec3 e = c * c;
   // tierlint: disable-next-line pow-gama-conversion, complex-op-pressure
   vec3 g = c;
-  gl_FragColor = vec4(power + d + e + g, 1.0);
+  /* tierlint: disable-line pow-gamma-conversion */ vec3 h = pow(c * 0.5, vec3(2.2));
+  gl_FragColor = vec4(power + d + e + g + h, 1.0);
 }
 """)
 rc, report, err = run_json("lint", shader, "--gpu", "mali-400-mp", "--format", "json",
@@ -53,4 +54,7 @@ check((34, "'pow-gama-conversion' is not a tierlint rule; did you mean 'pow-gamm
 # The real rule it also names suppresses nothing there either: reported at the comment.
 check((3, "this tierlint suppression comment suppresses nothing") in near and len(near) == 2,
       f"the comment's other, real rule is still reported unused, at the comment: {near}")
+# A block-comment suppression in front of the code on its line works like `//`.
+check(not at("pow-gamma-conversion", 16) and not at("unused-suppression", 16),
+      f"/* tierlint: disable-line RULE */ suppresses on its line: {at('pow-gamma-conversion', 16)}")
 finish("finding locations")
