@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/paths.h"
 #include "rules/rule.h"
 
 namespace tierlint {
@@ -241,13 +242,7 @@ std::optional<std::string> FindConfigFor(const std::string& input_path) {
   fs::path dir = fs::absolute(fs::path(input_path), ec).parent_path();
   for (int depth = 0; depth < 64 && !dir.empty(); ++depth) {
     fs::path candidate = dir / ".tierlint.json";
-    if (fs::is_regular_file(candidate, ec)) {
-      // Report the path relative to the working directory when it is below it.
-      fs::path relative = fs::relative(candidate, fs::current_path(ec), ec);
-      return (!ec && !relative.empty() && relative.string().rfind("..", 0) != 0)
-                 ? relative.string()
-                 : candidate.string();
-    }
+    if (fs::is_regular_file(candidate, ec)) return ReportPath(candidate);
     if (dir == dir.parent_path()) break;
     dir = dir.parent_path();
   }

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/paths.h"
+
 namespace tierlint {
 namespace fs = std::filesystem;
 
@@ -22,22 +24,6 @@ const char* InputStatusName(InputStatus status) {
       return "timeout";
   }
   return "error";
-}
-
-// One spelling per file: `./a.frag`, `a//b.frag` and the absolute path of a file
-// below the working folder all become the relative `a.frag` / `a/b.frag`, so
-// report paths, finding fingerprints and baselines do not depend on how CI
-// spelled the argument. Files outside the working folder keep an absolute path.
-std::string NormalInputPath(const fs::path& path) {
-  std::error_code ec;
-  const fs::path cwd = fs::current_path(ec);
-  fs::path absolute = fs::absolute(path, ec).lexically_normal();
-  if (!ec) {
-    const fs::path relative = absolute.lexically_relative(cwd);
-    if (!relative.empty() && *relative.begin() != "..") return relative.string();
-    return absolute.string();
-  }
-  return path.lexically_normal().string();
 }
 
 // As in .gitignore: a pattern with no '/' matches any one name in the path
@@ -70,7 +56,7 @@ std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
                path, fs::directory_options::skip_permission_denied, ec);
            !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
         if (it->is_regular_file(ec) && IsShaderPath(it->path().string()))
-          found.push_back(NormalInputPath(it->path()));
+          found.push_back(ReportPath(it->path()));
       }
       // A folder with no shaders is a wrong path in CI more often than not: an
       // error, not a green run over nothing.
@@ -92,7 +78,7 @@ std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
       std::sort(found.begin(), found.end());
       out.insert(out.end(), found.begin(), found.end());
     } else if (fs::exists(path, ec)) {
-      if (!Excluded(NormalInputPath(path), excludes)) out.push_back(NormalInputPath(path));
+      if (!Excluded(ReportPath(path), excludes)) out.push_back(ReportPath(path));
     } else {
       diagnostics->push_back({Severity::kError, {path}, "no such file or directory"});
     }
