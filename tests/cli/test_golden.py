@@ -1,0 +1,183 @@
+"""Golden end-to-end outputs (as Tint's end-to-end tests): every output format
+of the bundled shaders/ and of ../shared/corpus/, byte for byte, against
+tests/golden/*.expected.* files reviewed in the diff. A change in any number,
+finding, message or format shows up here.
+
+Regenerate after an intended change, then review the diff:
+  TIERLINT_UPDATE_GOLDEN=1 python3 tests/cli/test_golden.py build/analyzer/tierlint .
+
+The corpus is other people's code: its outputs quote their source lines, so for
+it the repository keeps a SHA-256 per output (tests/golden/corpus.expected.sha256)
+rather than the outputs themselves; on a mismatch the new output is written to
+a temporary folder to compare against one made by the older build.
+"""
+import hashlib
+import os
+import shutil
+import sys
+
+from cli_util import SHARED, SOURCE, check, finish, run, temp_dir
+
+GOLDEN = os.path.join(SOURCE, "tests", "golden")
+UPDATE = os.environ.get("TIERLINT_UPDATE_GOLDEN") == "1"
+CORPUS = os.path.join(SHARED, "corpus")
+
+# Every run is single-threaded and uncached: the outputs must not depend on
+# either (other tests check that), and the golden files must not depend on a
+# cache left by another test.
+COMMON = ["--no-cache", "-j1", "-q"]
+
+# (name, arguments, expected exit status, what the file holds)
+BUNDLED = [
+    ("shaders.analyze.txt", ["analyze", "shaders", *COMMON], 0),
+    ("shaders.analyze.json", ["analyze", "shaders", "--format", "json", *COMMON], 0),
+    ("shaders.compare.txt",
+     ["compare", "shaders/brdf", "--baseline", "shaders/brdf/baseline_normalized_blinn_phong.frag",
+      *COMMON], 0),
+    ("shaders.compare.json",
+     ["compare", "shaders/brdf", "--baseline", "shaders/brdf/baseline_normalized_blinn_phong.frag",
+      "--format", "json", *COMMON], 0),
+    ("shaders.lint.txt", ["lint", "shaders", "--fail-on", "never", "--color", "never", *COMMON], 0),
+    ("shaders.lint.json", ["lint", "shaders", "--format", "json", "--fail-on", "never", *COMMON],
+     0),
+    ("shaders.lint.sarif",
+     ["lint", "shaders", "--format", "sarif", "--fail-on", "never", *COMMON], 0),
+    ("shaders.lint-low-tier.txt",
+     ["lint", "shaders", "--tier", "low", "--color", "never", *COMMON], 1),
+    ("models.txt", ["models"], 0),
+    ("models.json", ["models", "--format", "json"], 0),
+    ("rules.txt", ["rules"], 0),
+    ("rules.json", ["rules", "--format", "json"], 0),
+]
+
+# Run from inside the corpus so that its paths are relative (the same on every
+# machine). malformed/ is left out: compile crashes and time-outs depend on the
+# machine's load, and tests/cli/test_malformed_corpus.py covers it.
+CORPUS_RUNS = [
+    ("corpus.analyze.txt", ["analyze", ".", "--exclude", "malformed", *COMMON]),
+    ("corpus.analyze.json", ["analyze", ".", "--exclude", "malformed", "--format", "json",
+                             *COMMON]),
+    ("corpus.lint.txt", ["lint", ".", "--exclude", "malformed", "--fail-on", "never", "--color",
+                         "never", *COMMON]),
+    ("corpus.lint.json", ["lint", ".", "--exclude", "malformed", "--format", "json",
+                          "--fail-on", "never", *COMMON]),
+    ("corpus.lint.sarif", ["lint", ".", "--exclude", "malformed", "--format", "sarif",
+                           "--fail-on", "never", *COMMON]),
+]
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def write(path, data):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "wb") as f:
+        f.write(data)
+
+
+def output_of(args, cwd):
+    """stdout, then stderr under a marker line when there is any: both are output users read."""
+    rc, out, err = run(*args, cwd=cwd, env={"NO_COLOR": "1"})
+    data = out
+    if err:
+        data += "\n== stderr ==\n" + err
+    return rc, data.encode()
+
+
+def first_difference(expected, actual):
+    e, a = expected.decode(errors="replace").split("\n"), actual.decode(errors="replace").split("\n")
+    for i, (x, y) in enumerate(zip(e, a)):
+        if x != y:
+            return f"line {i + 1}:\n  expected: {x[:200]}\n  actual:   {y[:200]}"
+    return f"lengths differ: {len(e)} expected lines, {len(a)} actual"
+
+
+def check_bundled():
+    for name, args, want_rc in BUNDLED:
+        rc, data = output_of(args, SOURCE)
+        check(rc == want_rc, f"tierlint {' '.join(args)}: exit {rc}, wanted {want_rc}")
+        path = os.path.join(GOLDEN, name)
+        if UPDATE:
+            write(path, data)
+            continue
+        if not os.path.exists(path):
+            check(False, f"{name}: no golden file (run with TIERLINT_UPDATE_GOLDEN=1)")
+            continue
+        expected = read(path)
+        check(expected == data,
+              f"{name} (tierlint {' '.join(args)}) differs from tests/golden/{name} at "
+              f"{first_difference(expected, data) if expected != data else ''}")
+
+
+def check_report_folder():
+    """`report --out DIR`: index.json and one file per model, in one golden file."""
+    out_dir = os.path.join(temp_dir(), "report")
+    rc, _, err = run("report", "shaders", "--out", out_dir, *COMMON)
+    check(rc == 0, f"tierlint report: exit {rc}\n{err}")
+    data = b""
+    for name in sorted(os.listdir(out_dir)):
+        data += f"== {name} ==\n".encode() + read(os.path.join(out_dir, name))
+    path = os.path.join(GOLDEN, "shaders.report-folder.txt")
+    if UPDATE:
+        write(path, data)
+    else:
+        expected = read(path) if os.path.exists(path) else b""
+        check(expected == data, "shaders.report-folder.txt differs: " +
+              (first_difference(expected, data) if expected != data else ""))
+
+
+def check_html():
+    """The HTML page of the lint report (its data block, styles and script)."""
+    tmp = temp_dir()
+    report = os.path.join(tmp, "lint.json")
+    run("lint", "shaders", "--format", "json", "--fail-on", "never", "-o", report, *COMMON)
+    rc, data = output_of(["html", report], SOURCE)
+    check(rc == 0, f"tierlint html: exit {rc}")
+    path = os.path.join(GOLDEN, "shaders.lint.html")
+    if UPDATE:
+        write(path, data)
+    else:
+        expected = read(path) if os.path.exists(path) else b""
+        check(expected == data, "shaders.lint.html differs: " +
+              (first_difference(expected, data) if expected != data else ""))
+
+
+def check_corpus():
+    if not os.path.isdir(CORPUS):
+        print(f"note: {CORPUS} is absent; the corpus goldens are skipped")
+        return
+    digest_file = os.path.join(GOLDEN, "corpus.expected.sha256")
+    lines = []
+    actual_dir = temp_dir()
+    expected = {}
+    if not UPDATE and os.path.exists(digest_file):
+        for line in open(digest_file):
+            digest, name = line.split()
+            expected[name] = digest
+    for name, args in CORPUS_RUNS:
+        rc, data = output_of(args, CORPUS)
+        check(rc in (0, 2), f"tierlint {' '.join(args)} in the corpus: exit {rc}")
+        digest = hashlib.sha256(data).hexdigest()
+        lines.append(f"{digest}  {name}\n")
+        if UPDATE:
+            continue
+        if expected.get(name) != digest:
+            write(os.path.join(actual_dir, name), data)
+            check(False, f"{name} (tierlint {' '.join(args)}, in {CORPUS}) changed: sha256 "
+                  f"{digest}, expected {expected.get(name)}; the new output is "
+                  f"{os.path.join(actual_dir, name)}: compare it with the same run of the "
+                  "previous build")
+    if UPDATE:
+        write(digest_file, "".join(lines).encode())
+    else:
+        shutil.rmtree(actual_dir, ignore_errors=True) if not any(
+            os.scandir(actual_dir)) else None
+
+
+check_bundled()
+check_report_folder()
+check_html()
+check_corpus()
+finish("golden outputs of shaders/ and the corpus" + (" regenerated" if UPDATE else ""))
