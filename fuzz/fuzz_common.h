@@ -14,7 +14,7 @@
 #include "cost/cost_engine.h"
 #include "driver/config.h"
 #include "driver/inputs.h"
-#include "driver/lint.h"
+#include "findings/finding_set.h"
 #include "frontend/isolated_compiler.h"
 #include "models/gpu_model.h"
 #include "reports/profile_json.h"
@@ -83,7 +83,7 @@ inline void ExerciseAnalysis(ShaderAnalysis& analysis, const AnalyzedInput& inpu
     (void)ScoreToJson(scores.back(), input.file).dump(-1, ' ', false, replace);
   }
   const LintConfig config;
-  for (const Finding& finding : RunRules(analysis, input, selected, scores, config))
+  for (const Finding& finding : RunRules(analysis, input, selected, scores, config.rules))
     (void)FindingToJson(finding).dump(-1, ' ', false, replace);
   (void)ParseSuppressions(input.source, input.file);
 }

@@ -7,15 +7,16 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "analyses/analyzed_input.h"
 #include "analyses/shader_analysis.h"
 #include "core/diagnostic.h"
 #include "cost/cost_engine.h"
-#include "driver/inputs.h"
 #include "models/gpu_model.h"
-#include "reports/json_util.h"
+#include "core/json.h"
 
 namespace tierlint {
 
@@ -104,6 +105,22 @@ struct Rule {
 // Every rule, sorted by id (rules/registry.cpp).
 const std::vector<Rule>& AllRules();
 const Rule* FindRule(const std::string& id);
+
+// What a config says about one rule (.tierlint.json "rules": {"id": ...}).
+struct RuleSetting {
+  bool enabled = true;
+  std::optional<Severity> severity;
+  std::map<std::string, double> options;
+};
+
+// Runs every enabled rule on one analyzed variant with its settings (by rule
+// id; a rule without one runs with its defaults). Rules that are not about
+// whether a GPU can run the shader see only the models whose score has no
+// `unsupported` reason (rules/rule_runner.cpp).
+std::vector<Finding> RunRules(ShaderAnalysis& analysis, const AnalyzedInput& input,
+                              const std::vector<const GpuModel*>& models,
+                              const std::vector<GpuScore>& scores,
+                              const std::map<std::string, RuleSetting>& settings);
 
 // The rule's documentation as Markdown (docs/rules/<id>.md) and as plain text
 // (`tierlint explain`).

@@ -9,19 +9,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ir/loops.h"
 #include "ir/module.h"
 
 namespace tierlint {
-
-struct LoopInfo {
-  uint32_t header = 0;  // block index
-  uint32_t merge = 0;   // block index (may equal the block count when missing)
-  uint32_t continue_target = 0;
-  std::vector<uint32_t> blocks;        // blocks in the loop, header included
-  std::optional<uint64_t> trip_count;  // known iteration count
-  uint32_t exit_test_block = 0;        // block whose branch leaves the loop (when known)
-  ir::SourceLine line;                 // where the loop starts
-};
 
 struct PathResult {
   double value = 0;
@@ -45,7 +36,6 @@ class ControlFlow {
 
  private:
   void FindLoops();
-  void ComputeTripCount(LoopInfo& loop);
   PathResult Solve(const std::vector<double>& weights, bool longest) const;
 
   const ir::Module& module_;

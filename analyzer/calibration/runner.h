@@ -12,7 +12,7 @@
 #include "calibration/reference.h"
 #include "calibration/statistics.h"
 #include "calibration/targets.h"
-#include "reports/json_util.h"
+#include "core/json.h"
 
 namespace tierlint {
 

@@ -18,9 +18,12 @@
 
 #include "calibration/runner.h"
 #include "driver/cache.h"
+#include "driver/exit_status.h"
 #include "driver/interrupt.h"
-#include "driver/run.h"
-#include "frontend/isolated_compiler.h"
+#include "driver/output_file.h"
+#include "driver/per_model_reports.h"
+#include "driver/run_plan.h"
+#include "reports/score_json.h"
 #include "reports/findings_text.h"
 #include "reports/html_report.h"
 #include "reports/report_tools.h"
@@ -30,9 +33,6 @@
 
 namespace tierlint {
 namespace {
-
-constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 2;
 
 // Options shared by the subcommands that analyze shaders.
 struct CommonArgs {
@@ -105,39 +105,14 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 bool WriteOutput(const std::string& path, const std::string& text) {
-  if (path.empty() || path == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
-    return true;
-  }
-  // The common cause first, in words: a folder that does not exist (the
-  // system's "No such file or directory" would not say which part is missing).
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  std::error_code ec;
-  if (!folder.empty() && !std::filesystem::exists(folder, ec) && !ec) {
-    std::cerr << "tierlint: error: cannot write " << path << ": the folder " << folder.string()
-              << " does not exist\n";
-    return false;
-  }
-  // Written to a temporary file and renamed: a report is never half-written.
-  const std::string temp = path + ".tmp";
-  SetOutputInProgress(temp);  // removed if SIGINT/SIGTERM arrives meanwhile
-  bool written;
-  errno = 0;
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.flush();
-    written = static_cast<bool>(out);
-  }
-  written = written && std::rename(temp.c_str(), path.c_str()) == 0;
-  const int error = errno;
-  if (!written) std::remove(temp.c_str());
-  ClearOutputInProgress();
-  if (!written)
-    std::cerr << "tierlint: error: cannot write " << path << ": "
-              << (error ? std::strerror(error) : "write failed") << "\n";
-  return written;
+  std::string error;
+  if (WriteOutputFile(path, text, &error)) return true;
+  std::cerr << error << "\n";
+  return false;
+}
+
+std::string Dump(const Json& json) {
+  return json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 void PrintDiagnostics(const std::vector<Diagnostic>& diagnostics) {
@@ -162,118 +137,23 @@ std::function<void(size_t, size_t, const std::string&)> ProgressBar() {
   };
 }
 
-struct Prepared {
-  ModelSet models;
-  std::vector<const GpuModel*> selected;
-  RunOptions options;
-  std::string fail_on;                          // from the config
-  std::unique_ptr<CompilerPool> compiler_pool;  // the isolated compile workers
-};
-
-// Loads the models and turns the shared options into RunOptions; prints the
-// error and returns false on bad usage.
-bool Prepare(const CommonArgs& args, Prepared* out) {
-  auto models = LoadModels(args.models_dir);
-  if (!models) {
-    std::cerr << models.error() << "\n";
-    return false;
-  }
-  out->models = std::move(models.value());
-  // --config: one config for every input.
-  if (!args.config.empty()) {
-    auto config = LoadConfig(args.config);
-    if (!config) {
-      std::cerr << config.error() << "\n";
-      return false;
-    }
-    out->options.config = config.value();
-  }
-  // Which GPUs: --gpu / --tier on the command line choose for every input.
-  // Otherwise each input's config (--config, or the nearest .tierlint.json)
-  // chooses its own; the run scores the union, and the rules judge each input
-  // only on the GPUs its config chose (driver/run.cpp).
-  std::optional<Tier> tier;
-  if (!args.tier.empty()) tier = ParseTier(args.tier);
-  const bool from_command_line = !args.gpus.empty() || tier;
-  out->options.models_from_command_line = from_command_line;
-  std::vector<LintConfig> input_configs;
-  if (out->options.config) {
-    input_configs.push_back(*out->options.config);
-  } else {
-    std::vector<Diagnostic> ignored;  // Run() reports missing paths
-    std::vector<std::string> seen;    // config paths; "" = an input without one
-    for (const std::string& file : CollectInputs(args.paths, &ignored, args.excludes)) {
-      const std::string path = FindConfigFor(file).value_or("");
-      if (std::find(seen.begin(), seen.end(), path) != seen.end()) continue;
-      seen.push_back(path);
-      if (path.empty()) {
-        input_configs.emplace_back();
-      } else {
-        auto config = LoadConfig(path);
-        if (!config) {
-          std::cerr << config.error() << "\n";
-          return false;
-        }
-        input_configs.push_back(config.value());
-      }
-    }
-    if (input_configs.empty()) input_configs.emplace_back();
-  }
-  // fail_on: the first input's config says it (a run has one exit status).
-  out->fail_on = input_configs.front().fail_on;
-  Result<std::vector<const GpuModel*>> selected = Error{""};
-  if (from_command_line) {
-    // "a, b": the spaces after commas are not part of the ids.
-    std::vector<std::string> ids;
-    for (std::string id : args.gpus) {
-      id.erase(0, id.find_first_not_of(" \t"));
-      id.erase(id.find_last_not_of(" \t") + 1);
-      if (!id.empty()) ids.push_back(id);
-    }
-    selected = SelectModels(out->models, ids, tier);
-  } else {
-    // In the configs' order (a config lists its GPUs in the order it wants them shown).
-    std::vector<const GpuModel*> in_order;
-    for (const LintConfig& config : input_configs) {
-      auto chosen = SelectModels(out->models, config.models, std::nullopt);
-      if (!chosen) {
-        std::cerr << (config.path.empty() ? "tierlint" : config.path)
-                  << ": error: " << chosen.error() << "\n";
-        return false;
-      }
-      size_t kept = 0;
-      for (const GpuModel* m : *chosen) {
-        if (!ConfigWantsModel(config, *m)) continue;
-        ++kept;
-        if (std::find(in_order.begin(), in_order.end(), m) == in_order.end()) in_order.push_back(m);
-      }
-      if (kept == 0) {
-        std::cerr << config.path << ": error: the config's models and tiers select no GPU model\n";
-        return false;
-      }
-    }
-    selected = in_order;
-  }
-  if (!selected) {
-    std::cerr << "tierlint: error: " << selected.error() << "\n";
-    return false;
-  }
-  out->selected = std::move(selected.value());
-  RunOptions& o = out->options;
-  o.paths = args.paths;
-  o.excludes = args.excludes;
-  o.jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
-  // Created before Run() starts threads; compile crashes and hangs stay in it.
-  IsolationOptions isolation;
-  isolation.max_workers = o.jobs;
-  isolation.timeout_seconds = args.timeout;
-  if (auto pool = CompilerPool::Create(isolation)) {
-    out->compiler_pool = std::move(pool.value());
-    o.input.compile.isolation = out->compiler_pool.get();
-  } else {
-    std::cerr << "tierlint: warning: " << pool.error() << "; compiling in-process\n";
-  }
-  o.cache_dir =
+// The shared flags as a RunRequest; prints the error and returns false for a
+// value that does not parse.
+bool ToRequest(const CommonArgs& args, bool lint, RunRequest* out) {
+  RunRequest& r = *out;
+  r.paths = args.paths;
+  r.excludes = args.excludes;
+  r.gpu_ids = args.gpus;
+  if (!args.tier.empty()) r.tier = ParseTier(args.tier);
+  r.models_dir = args.models_dir;
+  r.config_file = args.config;
+  r.baseline_file = args.baseline;
+  r.variant_axes = args.variants;
+  r.max_variants = args.max_variants;
+  r.lint = lint;
+  r.jobs = args.jobs;
+  r.timeout_seconds = args.timeout;
+  r.cache_dir =
       args.no_cache ? "" : (args.cache_dir.empty() ? ResultCache::DefaultDir() : args.cache_dir);
   if (!args.shard.empty()) {
     unsigned k = 0, n = 0;
@@ -284,34 +164,23 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
                 << "'\n";
       return false;
     }
-    o.shard_index = k - 1;
-    o.shard_count = n;
+    r.shard_index = k - 1;
+    r.shard_count = n;
   }
-  if (!args.quiet && isatty(fileno(stderr))) o.progress = ProgressBar();
-  o.variant_axes = args.variants;
-  o.max_variants = args.max_variants;
-  if (!args.baseline.empty() && (EndsWith(args.baseline, ".json") || ReadReport(args.baseline))) {
-    // A report has many shaders and none of them is "the" 100%: say so before
-    // any work, rather than failing on it as a shader after the table.
-    std::cerr << args.baseline << ": error: --baseline here is the shader that costs 100%; this "
-              << "is a JSON report (to compare two reports: tierlint diff OLD.json NEW.json; "
-              << "to drop known findings: tierlint lint --baseline REPORT.json)\n";
-    return false;
-  }
-  o.baseline_file = args.baseline;
-  o.input.max_file_bytes = args.max_file_size;
-  o.input.compile.include_dirs = args.include_dirs;
-  o.input.compile.entry_point = args.entry;
-  o.input.compile.max_macro_expansion = args.max_macro_expansion;
+  if (!args.quiet && isatty(fileno(stderr))) r.progress = ProgressBar();
+  r.input.max_file_bytes = args.max_file_size;
+  r.input.compile.include_dirs = args.include_dirs;
+  r.input.compile.entry_point = args.entry;
+  r.input.compile.max_macro_expansion = args.max_macro_expansion;
   for (const std::string& d : args.defines) {
     auto eq = d.find('=');
-    o.input.compile.defines.push_back(eq == std::string::npos
+    r.input.compile.defines.push_back(eq == std::string::npos
                                           ? std::make_pair(d, std::string())
                                           : std::make_pair(d.substr(0, eq), d.substr(eq + 1)));
   }
   if (!args.stage.empty()) {
-    o.input.stage = ParseStage(args.stage);
-    if (!o.input.stage) {
+    r.input.stage = ParseStage(args.stage);
+    if (!r.input.stage) {
       std::cerr << "tierlint: error: unknown stage '" << args.stage << "'\n";
       return false;
     }
@@ -319,90 +188,68 @@ bool Prepare(const CommonArgs& args, Prepared* out) {
   return true;
 }
 
-int RunAnalyze(const CommonArgs& args, const std::string& format, const std::string& output) {
-  Prepared p;
-  if (!Prepare(args, &p)) return kExitBadInput;
-  RunResult result = Run(p.options, p.models, p.selected);
-  PrintDiagnostics(result.diagnostics);
-  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
-  std::string text;
-  if (format == "json") {
-    text = result.report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
-  } else {
-    text = result.report.contains("baseline") ? RenderBaselineTable(result.report)
-                                              : RenderMatrix(result.report);
+// What every command that analyzes shaders starts with: the plan, the run,
+// and its diagnostics printed. Null (after printing why) when the request
+// cannot run, or when --baseline failed (no table without its 100%).
+struct CommandRun {
+  std::unique_ptr<RunPlan> plan;
+  RunResult result;
+};
+std::optional<CommandRun> PlanAndRun(const CommonArgs& args, bool lint) {
+  RunRequest request;
+  if (!ToRequest(args, lint, &request)) return std::nullopt;
+  auto plan = PlanRun(request);
+  if (!plan) {
+    std::cerr << plan.error() << "\n";
+    return std::nullopt;
   }
+  for (const std::string& warning : (*plan)->warnings) std::cerr << warning << "\n";
+  CommandRun run{std::move(plan.value()), {}};
+  run.result = Run(*run.plan);
+  PrintDiagnostics(run.result.diagnostics);
+  if (run.result.baseline_failed) return std::nullopt;
+  return run;
+}
+
+int RunAnalyze(const CommonArgs& args, const std::string& format, const std::string& output) {
+  auto run = PlanAndRun(args, /*lint=*/false);
+  if (!run) return kExitBadInput;
+  const Json& report = run->result.report;
+  std::string text;
+  if (format == "json")
+    text = Dump(report);
+  else
+    text = report.contains("baseline") ? RenderBaselineTable(report) : RenderMatrix(report);
   if (!WriteOutput(output, text)) return kExitBadInput;
-  return result.bad_input ? kExitBadInput : kExitOk;
+  return run->result.bad_input ? kExitBadInput : kExitOk;
+}
+
+bool CreateFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) std::cerr << dir << ": error: cannot create the folder: " << ec.message() << "\n";
+  return !ec;
 }
 
 // One JSON file per GPU model (every variant scored on it) plus index.json.
 int RunReport(const CommonArgs& args, const std::string& out_dir) {
-  Prepared p;
-  if (!Prepare(args, &p)) return kExitBadInput;
-  RunResult result = Run(p.options, p.models, p.selected);
-  PrintDiagnostics(result.diagnostics);
-  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    std::cerr << out_dir << ": error: cannot create the folder: " << ec.message() << "\n";
-    return kExitBadInput;
-  }
-  const Json& report = result.report;
-  Json index;
-  index["schema"] = {{"name", "tierlint-report-index"}, {"version", 1}};
-  index["tool"] = report["tool"];
-  index["models"] = Json::array();
-  for (size_t m = 0; m < report["models"].size(); ++m) {
-    const Json& model = report["models"][m];
-    const std::string id = model["id"].get<std::string>();
-    Json per_model;
-    per_model["schema"] = {{"name", "tierlint-model-report"}, {"version", 1}};
-    per_model["tool"] = report["tool"];
-    per_model["model"] = model;
-    per_model["inputs"] = Json::array();
-    for (const Json& input : report["inputs"]) {
-      Json entry;
-      for (const char* key : {"file", "stage", "variant", "status"}) entry[key] = input[key];
-      entry["score"] = input.contains("gpus") ? input["gpus"][m] : Json(nullptr);
-      per_model["inputs"].push_back(entry);
-    }
-    if (!WriteOutput(out_dir + "/" + id + ".json",
-                     per_model.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"))
-      return kExitBadInput;
-    index["models"].push_back({{"id", id}, {"file", id + ".json"}, {"tier", model["tier"]}});
-  }
-  index["inputs"] = Json::array();
-  for (const Json& input : report["inputs"])
-    index["inputs"].push_back(
-        {{"file", input["file"]}, {"variant", input["variant"]}, {"status", input["status"]}});
-  if (!WriteOutput(out_dir + "/index.json",
-                   index.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"))
-    return kExitBadInput;
+  auto run = PlanAndRun(args, /*lint=*/false);
+  if (!run || !CreateFolder(out_dir)) return kExitBadInput;
+  for (const ReportFile& file : PerModelReports(run->result.report))
+    if (!WriteOutput(out_dir + "/" + file.name, file.text)) return kExitBadInput;
   // Said even with --quiet: the folder is made where the user may not expect it.
-  std::cerr << "tierlint: wrote " << report["models"].size() << " model reports and index.json to "
-            << out_dir << "/\n";
-  return result.bad_input ? kExitBadInput : kExitOk;
+  std::cerr << "tierlint: wrote " << run->result.report["models"].size()
+            << " model reports and index.json to " << out_dir << "/\n";
+  return run->result.bad_input ? kExitBadInput : kExitOk;
 }
 
 // `report --format html`: the run linted, as one self-contained DIR/report.html.
 int RunReportHtml(const CommonArgs& args, const std::string& out_dir) {
-  Prepared p;
-  if (!Prepare(args, &p)) return kExitBadInput;
-  p.options.lint = true;
-  RunResult result = Run(p.options, p.models, p.selected);
-  PrintDiagnostics(result.diagnostics);
-  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    std::cerr << out_dir << ": error: cannot create the folder: " << ec.message() << "\n";
-    return kExitBadInput;
-  }
-  if (!WriteOutput(out_dir + "/report.html", RenderHtml(result.report))) return kExitBadInput;
+  auto run = PlanAndRun(args, /*lint=*/true);
+  if (!run || !CreateFolder(out_dir)) return kExitBadInput;
+  if (!WriteOutput(out_dir + "/report.html", RenderHtml(run->result.report))) return kExitBadInput;
   std::cerr << "tierlint: wrote " << out_dir << "/report.html\n";
-  return result.bad_input ? kExitBadInput : kExitOk;
+  return run->result.bad_input ? kExitBadInput : kExitOk;
 }
 
 // `html REPORT.json`: the HTML report of a saved JSON report (e.g. a CI artifact).
@@ -428,8 +275,6 @@ bool UseColor(const std::string& mode) {
   if (no_color && *no_color) return false;
   return isatty(fileno(stdout)) != 0;
 }
-
-int SeverityRank(const std::string& s) { return s == "error" ? 3 : s == "warning" ? 2 : 1; }
 
 struct LintArgs {
   std::string format = "text";
@@ -461,31 +306,23 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
       return kExitBadInput;
     }
   }
-  Prepared p;
-  if (!Prepare(args, &p)) return kExitBadInput;
-  p.options.lint = true;
-  RunResult result = Run(p.options, p.models, p.selected);
-  PrintDiagnostics(result.diagnostics);
-  if (result.baseline_failed) return kExitBadInput;  // no table without its 100%
+  auto run = PlanAndRun(args, /*lint=*/true);
+  if (!run) return kExitBadInput;
+  RunResult& result = run->result;
   if (findings_baseline) FilterBaselineFindings(&result.report, *findings_baseline);
   std::string text;
   if (lint.format == "json")
-    text = result.report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+    text = Dump(result.report);
   else if (lint.format == "sarif")
-    text = ToSarif(result.report).dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+    text = Dump(ToSarif(result.report));
   else
     text = RenderFindings(result.report, UseColor(lint.color));
   if (!WriteOutput(lint.output, text)) return kExitBadInput;
   if (result.bad_input) return kExitBadInput;
-  const std::string fail_on =
-      !lint.fail_on.empty() ? lint.fail_on : (!p.fail_on.empty() ? p.fail_on : "error");
-  if (fail_on == "never") return kExitOk;
-  for (const Json& f : result.report["findings"])
-    if (SeverityRank(f["severity"].get<std::string>()) >= SeverityRank(fail_on)) return 1;
-  return kExitOk;
+  return FindingsExitStatus(result.report, EffectiveFailOn(lint.fail_on, run->plan->fail_on));
 }
 
-int RunRules(const std::string& format) {
+int ListRules(const std::string& format) {
   Json list = Json::array();
   std::string text;
   for (const Rule& rule : AllRules()) {
@@ -848,7 +685,7 @@ int main(int argc, char** argv) {
   if (*render_cmd) return RunRender(render_path, render_format, render_output, render_color);
   if (*diff_cmd) return RunDiff(diff_old, diff_new, diff_format, diff_fail_above);
   if (*calibrate_cmd) return RunCalibrate(calibrate);
-  if (*rules_cmd) return RunRules(rules_format);
+  if (*rules_cmd) return ListRules(rules_format);
   if (*explain_cmd) return RunExplain(explain_id);
   if (*config_cmd) return RunConfigDump(config_file, config_dir);
   return kExitBadInput;

@@ -3,6 +3,7 @@
 // module boundaries, and every message points at a file and (where known) a line.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,9 @@ namespace tierlint {
 enum class Severity { kNote, kWarning, kError, kFatal };
 
 const char* SeverityName(Severity severity);
+// The inverse of SeverityName for what users write ("note", "warning",
+// "error"); "fatal" is tierlint's own and no user setting.
+std::optional<Severity> ParseSeverity(const std::string& name);
 
 struct SourceLocation {
   std::string file;
@@ -38,6 +42,10 @@ struct Diagnostic {
 
 // "file:line:col: error: message" (parts that are unknown are left out).
 std::string FormatDiagnostic(const Diagnostic& diagnostic);
+
+// A diagnostic from a loader's "file[:line:col]: error: message" text (config
+// and model loaders return such text); the location is kept when it names `file`.
+Diagnostic DiagnosticFromError(const std::string& file, const std::string& error);
 
 bool HasErrors(const std::vector<Diagnostic>& diagnostics);
 

@@ -1,8 +1,11 @@
-// JSON helpers shared by the reports: key order is insertion order and numbers
-// are printed the same way everywhere, so the same input gives the same bytes.
+// The JSON type every stage uses, and how numbers are printed: key order is
+// insertion order and numbers are printed the same way everywhere, so the same
+// input gives the same bytes.
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +20,34 @@ inline Json Number(double value) {
   if (std::fabs(value - rounded) < 1e-9 && std::fabs(rounded) < 9e15)
     return static_cast<int64_t>(rounded);
   return std::round(value * 1000.0) / 1000.0;
+}
+
+// Where a JSON text stopped parsing, in the terms an editor shows (nlohmann
+// reports a byte offset), and what nlohmann said about it.
+struct JsonSyntaxError {
+  int line = 1;
+  int column = 1;
+  // nlohmann's message from "parse error at ...", without its exception id.
+  std::string message;
+  // Only the description after nlohmann's own position ("syntax error while
+  // parsing value - ..."), for messages that already start with line:column;
+  // "" when nlohmann gave none.
+  std::string description;
+};
+
+JsonSyntaxError SyntaxErrorAt(const std::string& text, size_t byte, const std::string& what);
+
+// Parses `text` into `*out` (Json or nlohmann::json); a syntax error is a value,
+// never an exception across the caller.
+template <typename JsonType>
+bool ParseJsonText(const std::string& text, JsonType* out, JsonSyntaxError* error) {
+  try {
+    *out = JsonType::parse(text);
+    return true;
+  } catch (const nlohmann::json::parse_error& e) {
+    *error = SyntaxErrorAt(text, e.byte, e.what());
+    return false;
+  }
 }
 
 }  // namespace tierlint

@@ -1,8 +1,11 @@
 #include "driver/cache.h"
 
+#include <elf.h>
+#include <link.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -72,6 +75,37 @@ void ResultCache::Store(const std::string& key, const Json& payload) const {
   }
   fs::rename(temp_name.str(), path, ec);
   if (ec) fs::remove(temp_name.str(), ec);
+}
+
+// Read from the executable's own ELF notes: __DATE__/__TIME__ of this file
+// would stay the same when only another source file changed.
+std::string ExecutableBuildId() {
+  static const std::string identity = [] {
+    std::string id;
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void* out) {
+          auto* result = static_cast<std::string*>(out);
+          for (int i = 0; i < info->dlpi_phnum; ++i) {
+            const ElfW(Phdr)& phdr = info->dlpi_phdr[i];
+            if (phdr.p_type != PT_NOTE) continue;
+            const char* at = reinterpret_cast<const char*>(info->dlpi_addr + phdr.p_vaddr);
+            const char* end = at + phdr.p_memsz;
+            while (at + sizeof(ElfW(Nhdr)) <= end) {
+              const auto* note = reinterpret_cast<const ElfW(Nhdr)*>(at);
+              const char* name = at + sizeof(ElfW(Nhdr));
+              const char* desc = name + ((note->n_namesz + 3) & ~3u);
+              if (note->n_type == NT_GNU_BUILD_ID && note->n_namesz == 4 &&
+                  std::memcmp(name, "GNU", 4) == 0 && desc + note->n_descsz <= end)
+                *result = HashHex(std::string(desc, note->n_descsz));
+              at = desc + ((note->n_descsz + 3) & ~3u);
+            }
+          }
+          return 1;  // the first object is the executable itself
+        },
+        &id);
+    return id.empty() ? std::string(__DATE__ " " __TIME__) : id;
+  }();
+  return identity;
 }
 
 }  // namespace tierlint

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "reports/json_util.h"
+#include "core/json.h"
 
 namespace tierlint {
 
@@ -29,5 +29,9 @@ class ResultCache {
   std::string PathFor(const std::string& key) const;
   std::string dir_;
 };
+
+// The linker's build ID of this executable (a hash of everything linked in), so
+// a rebuilt tierlint never serves results an older build cached.
+std::string ExecutableBuildId();
 
 }  // namespace tierlint

@@ -14,13 +14,6 @@
 namespace tierlint {
 namespace fs = std::filesystem;
 
-std::optional<Severity> ParseSeverity(const std::string& name) {
-  if (name == "note") return Severity::kNote;
-  if (name == "warning") return Severity::kWarning;
-  if (name == "error") return Severity::kError;
-  return std::nullopt;
-}
-
 namespace {
 
 Error KeyError(const std::string& path, const std::string& key, const std::string& what) {
@@ -64,24 +57,11 @@ Result<std::vector<std::string>> StringList(const Json& j, const std::string& pa
 
 Result<LintConfig> ParseConfig(const std::string& text, const std::string& path) {
   Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    std::string what = e.what();
-    const auto detail = what.find("syntax error");
-    size_t line = 1, column = 1;
-    for (size_t i = 0; i < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    return Error{path + ":" + std::to_string(line) + ":" + std::to_string(column) +
+  JsonSyntaxError syntax;
+  if (!ParseJsonText(text, &j, &syntax))
+    return Error{path + ":" + std::to_string(syntax.line) + ":" + std::to_string(syntax.column) +
                  ": error: malformed JSON" +
-                 (detail == std::string::npos ? "" : ": " + what.substr(detail))};
-  }
+                 (syntax.description.empty() ? "" : ": " + syntax.description)};
   if (!j.is_object()) return KeyError(path, "/", "expected an object");
   LintConfig config;
   config.path = path;

@@ -11,15 +11,10 @@
 
 #include "core/diagnostic.h"
 #include "core/result.h"
-#include "reports/json_util.h"
+#include "core/json.h"
+#include "rules/rule.h"
 
 namespace tierlint {
-
-struct RuleSetting {
-  bool enabled = true;
-  std::optional<Severity> severity;
-  std::map<std::string, double> options;
-};
 
 struct BudgetOverride {
   std::optional<double> width, height, fps, overdraw;
@@ -43,6 +38,5 @@ Result<LintConfig> ParseConfig(const std::string& text, const std::string& path)
 // The nearest .tierlint.json in the file's folder or above, if any.
 std::optional<std::string> FindConfigFor(const std::string& input_path);
 Json ConfigToJson(const LintConfig& config);
-std::optional<Severity> ParseSeverity(const std::string& name);
 
 }  // namespace tierlint

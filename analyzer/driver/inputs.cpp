@@ -12,20 +12,6 @@
 namespace tierlint {
 namespace fs = std::filesystem;
 
-const char* InputStatusName(InputStatus status) {
-  switch (status) {
-    case InputStatus::kOk:
-      return "ok";
-    case InputStatus::kError:
-      return "error";
-    case InputStatus::kCrashed:
-      return "crashed";
-    case InputStatus::kTimeout:
-      return "timeout";
-  }
-  return "error";
-}
-
 // As in .gitignore: a pattern with no '/' matches any one name in the path
 // ("third_party", "*.spv"); one with a '/' matches the path or one of its
 // leading folders ("shaders/gen", "*/generated/*").

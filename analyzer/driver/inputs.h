@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "analyses/shader_analysis.h"
+#include "analyses/analyzed_input.h"
 #include "core/diagnostic.h"
 #include "frontend/compiler.h"
 
@@ -18,25 +18,6 @@ struct InputOptions {
   CompileOptions compile;
   std::optional<Stage> stage;        // --stage, for .glsl / .hlsl
   size_t max_file_bytes = 4u << 20;  // larger inputs are refused with a message
-};
-
-// kCrashed / kTimeout: the isolated compiler died on the input or ran past
-// --timeout (see frontend/isolated_compiler.h); the run goes on either way.
-enum class InputStatus { kOk, kError, kCrashed, kTimeout };
-const char* InputStatusName(InputStatus status);  // "ok", "error", "crashed", "timeout"
-
-struct AnalyzedInput {
-  std::string file;
-  std::string variant_name;  // "" = no keyword
-  std::vector<std::string> variant_defines;
-  int identical_to = -1;  // index of the variant of the same file it duplicates
-  Stage stage = Stage::kFragment;
-  LanguageInfo language;
-  InputStatus status = InputStatus::kError;
-  std::vector<Diagnostic> diagnostics;
-  std::string source;  // for carets in text output
-  std::vector<std::string> included_files;
-  std::unique_ptr<ShaderAnalysis> analysis;  // null when status is error
 };
 
 // Expands directories (sorted, shader files only) and keeps files as given.

@@ -1,28 +1,52 @@
-// A whole run: inputs -> analyses -> scores on every selected GPU model -> the
-// JSON report that every output format (text, JSON, per-model files, SARIF,
-// HTML) is rendered from. The report is the contract: docs/report.schema.json.
+// A whole run: inputs -> analyses -> scores on every selected GPU model ->
+// rules -> findings -> the JSON report that every output format (text, JSON,
+// per-model files, SARIF, HTML) is rendered from. The report is the contract:
+// docs/schema/report.schema.json.
 #pragma once
 
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/diagnostic.h"
+#include "core/json.h"
 #include "driver/config.h"
 #include "driver/inputs.h"
 #include "models/gpu_model.h"
-#include "reports/json_util.h"
 
 namespace tierlint {
+
+// The input files of a run, each with the config that applies to it: the
+// folders walked and the configs found once, for choosing the GPUs and for
+// the run itself.
+struct ResolvedInputs {
+  std::vector<std::string> files;
+  // Distinct configs in the order inputs first use them; configs[0] is the
+  // built-in default when some input has no config (or none was found).
+  std::vector<LintConfig> configs;
+  std::vector<size_t> config_of_file;  // index into configs, per file
+  std::vector<Diagnostic> diagnostics;  // missing paths, folders without shaders
+  // Each config that could not be loaded: its path and what its loader said
+  // ("file:line:col: error: ..."). Its files are judged with the defaults.
+  std::vector<std::pair<std::string, std::string>> config_errors;
+};
+
+// Walks `paths` (driver/inputs.h CollectInputs) and gives each file
+// `config` when set (--config), else the nearest .tierlint.json above it.
+ResolvedInputs ResolveInputs(const std::vector<std::string>& paths,
+                             const std::vector<std::string>& excludes,
+                             const std::optional<LintConfig>& config);
 
 struct RunOptions {
   std::vector<std::string> paths;
   std::vector<std::string> excludes;  // --exclude globs (driver/inputs.h)
+  // The files and their configs, when the caller resolved them already
+  // (driver/run_plan.h does, to choose the GPUs); else Run() resolves `paths`.
+  std::optional<ResolvedInputs> inputs;
   InputOptions input;
-  std::vector<std::string> gpu_ids;       // empty: every model
-  std::optional<Tier> tier;               // only models of this tier
   std::string baseline_file;              // --baseline: costs relative to this shader
-  bool include_lines = true;              // per-line costs in the profile
   std::vector<std::string> variant_axes;  // --variant 'A,B' (each one axis)
   size_t max_variants = 256;
   bool lint = false;                 // run the rules, fill report["findings"]
@@ -36,30 +60,14 @@ struct RunOptions {
   std::function<void(size_t done, size_t total, const std::string& file)> progress;
 };
 
-// Every variant of one file: the distinct ones analyzed, the others marked
-// identical_to the first variant with the same preprocessed text.
-std::vector<AnalyzedInput> AnalyzeFileVariants(const std::string& path, const RunOptions& options,
-                                               const LintConfig& config);
-
 struct RunResult {
   Json report;
-  bool bad_input = false;               // an input failed: exit status 2
-  bool baseline_failed = false;         // --baseline cannot be analyzed: nothing else was
-  std::vector<Diagnostic> diagnostics;  // to print on stderr, in input order
+  bool bad_input = false;        // an input failed: exit status 2
+  bool baseline_failed = false;  // --baseline cannot be analyzed: nothing else was
+  // To print on stderr: the run's own, then each file's once (with the
+  // variants that gave it), in input order, as ReportDiagnostics(report) gives them.
+  std::vector<Diagnostic> diagnostics;
 };
-
-// Models selected by --gpu / --tier; an unknown id is an error naming it.
-Result<std::vector<const GpuModel*>> SelectModels(const ModelSet& models,
-                                                  const std::vector<std::string>& ids,
-                                                  std::optional<Tier> tier);
-
-// Whether a config's "models" and "tiers" (each empty = all) include `model`.
-bool ConfigWantsModel(const LintConfig& config, const GpuModel& model);
-
-Json ModelSummaryJson(const GpuModel& model);
-
-// A diagnostic from a loader's "file[:line:col]: error: message" text.
-Diagnostic DiagnosticFromError(const std::string& file, const std::string& error);
 
 RunResult Run(const RunOptions& options, const ModelSet& models,
               const std::vector<const GpuModel*>& selected);

@@ -8,7 +8,7 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
-#include "analyses/control_flow.h"
+#include "ir/loops.h"
 #include "ir/spirv_reader.h"
 
 namespace tierlint {
@@ -91,8 +91,7 @@ int UnrollConstantTripLoops(std::vector<uint32_t>* words, spv_target_env env,
   // The headers of the loops to unroll, by label id.
   std::unordered_set<uint32_t> headers;
   for (const ir::Function& function : module->functions) {
-    const ControlFlow flow(*module, function);
-    for (const LoopInfo& loop : flow.loops()) {
+    for (const LoopInfo& loop : FindLoops(*module, function)) {
       if (!loop.trip_count || *loop.trip_count > limits.max_trip_count) continue;
       uint64_t instructions = 0;
       for (uint32_t b : loop.blocks) instructions += function.blocks[b].instructions.size();

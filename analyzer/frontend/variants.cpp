@@ -1,4 +1,4 @@
-#include "driver/variants.h"
+#include "frontend/variants.h"
 
 #include <algorithm>
 #include <sstream>
@@ -108,16 +108,6 @@ Result<std::vector<Variant>> ExpandVariants(const std::vector<VariantAxis>& axes
     variants = std::move(next);
   }
   return variants;
-}
-
-std::string VariantsNote(const std::vector<std::string>& names, size_t variant_count) {
-  std::string list;
-  for (const std::string& name : names) {
-    if (!list.empty()) list += ", ";
-    list += name.empty() ? "the one without keywords" : name;
-  }
-  return std::string(names.size() == 1 ? "in variant " : "in variants ") + list + " (" +
-         std::to_string(names.size()) + " of " + std::to_string(variant_count) + ")";
 }
 
 }  // namespace tierlint

@@ -42,8 +42,4 @@ Result<std::vector<Variant>> ExpandVariants(const std::vector<VariantAxis>& axes
 
 constexpr size_t kDefaultMaxVariants = 256;
 
-// "in variant FAST (1 of 4)": a diagnostic that only some variants of a file
-// give names them, so the user knows which keywords to set to reproduce it.
-std::string VariantsNote(const std::vector<std::string>& names, size_t variant_count);
-
 }  // namespace tierlint

@@ -15,6 +15,7 @@
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
 
+#include "core/json.h"
 #include "models/embedded.h"
 
 namespace tierlint {
@@ -210,25 +211,12 @@ std::string Hash(const std::string& text) {
 }
 
 Result<json> ParseJson(const std::string& text, const std::string& file) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann reports a byte offset; turn it into line:column.
-    size_t line = 1, column = 1;
-    for (size_t i = 0; i < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    std::string what = e.what();
-    auto pos = what.find("parse error");
-    return Error{
-        file + ":" + std::to_string(line) + ":" + std::to_string(column) +
-        ": error: malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos))};
-  }
+  json j;
+  JsonSyntaxError syntax;
+  if (!ParseJsonText(text, &j, &syntax))
+    return Error{file + ":" + std::to_string(syntax.line) + ":" + std::to_string(syntax.column) +
+                 ": error: malformed JSON: " + syntax.message};
+  return j;
 }
 
 std::string ReadTextFile(const fs::path& path, bool* ok) {

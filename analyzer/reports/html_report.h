@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <string>
 
-#include "reports/json_util.h"
+#include "core/json.h"
 
 namespace tierlint {
 

@@ -2,9 +2,9 @@
 #pragma once
 
 #include "analyses/shader_analysis.h"
-#include "driver/inputs.h"
+#include "core/json.h"
+#include "frontend/shader_source.h"
 #include "models/gpu_model.h"
-#include "reports/json_util.h"
 
 namespace tierlint {
 
@@ -13,8 +13,5 @@ Json ProfileToJson(ShaderAnalysis& analysis);
 Json LanguageToJson(const LanguageInfo& language);
 // FP16 hazards with the models on which the value really runs at FP16.
 Json HazardsToJson(ShaderAnalysis& analysis, const std::vector<const GpuModel*>& models);
-Json DiagnosticToJson(const Diagnostic& diagnostic);
-// The inverse of DiagnosticToJson (throws on a malformed object).
-Diagnostic DiagnosticFromJson(const Json& json);
 
 }  // namespace tierlint

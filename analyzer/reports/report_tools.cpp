@@ -9,8 +9,9 @@
 #include <sstream>
 #include <tuple>
 
-#include "driver/lint.h"
-#include "driver/variants.h"
+#include "core/diagnostic_json.h"
+#include "findings/finding_set.h"
+#include "findings/variant_notes.h"
 #include "reports/profile_json.h"
 
 namespace tierlint {
@@ -57,24 +58,11 @@ std::vector<Diagnostic> ReportDiagnostics(const Json& report) {
            inputs[end].value("file_index", 0) == inputs[begin].value("file_index", 0) &&
            inputs[end].value("file", "") == inputs[begin].value("file", ""))
       ++end;
-    std::vector<std::pair<Diagnostic, std::vector<std::string>>> once;
-    for (size_t i = begin; i < end; ++i) {
-      const std::string variant = inputs[i].value("variant", Json::object()).value("name", "");
-      for (Diagnostic& diagnostic : DiagnosticsOf(inputs[i].value("diagnostics", Json::array()))) {
-        auto same = std::find_if(once.begin(), once.end(), [&](const auto& seen) {
-          return SameDiagnostic(seen.first, diagnostic);
-        });
-        if (same == once.end())
-          once.push_back({std::move(diagnostic), {variant}});
-        else if (same->second.back() != variant)
-          same->second.push_back(variant);
-      }
-    }
-    for (auto& [diagnostic, variants] : once) {
-      if (variants.size() < end - begin)
-        diagnostic.notes.push_back(VariantsNote(variants, end - begin));
-      out.push_back(std::move(diagnostic));
-    }
+    std::vector<std::pair<std::string, std::vector<Diagnostic>>> per_variant;
+    for (size_t i = begin; i < end; ++i)
+      per_variant.emplace_back(inputs[i].value("variant", Json::object()).value("name", ""),
+                               DiagnosticsOf(inputs[i].value("diagnostics", Json::array())));
+    for (Diagnostic& diagnostic : DiagnosticsOnce(per_variant)) out.push_back(std::move(diagnostic));
     begin = end;
   }
   return out;

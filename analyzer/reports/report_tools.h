@@ -8,7 +8,7 @@
 
 #include "core/diagnostic.h"
 #include "core/result.h"
-#include "reports/json_util.h"
+#include "core/json.h"
 
 namespace tierlint {
 

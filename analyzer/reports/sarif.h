@@ -3,7 +3,7 @@
 // physical locations and stable partialFingerprints, the tool's version.
 #pragma once
 
-#include "reports/json_util.h"
+#include "core/json.h"
 
 namespace tierlint {
 

@@ -57,4 +57,17 @@ Json ScoreToJson(const GpuScore& score, const std::string& main_file) {
   return j;
 }
 
+Json ModelSummaryJson(const GpuModel& m) {
+  return Json{{"id", m.id},
+              {"name", m.name},
+              {"vendor", m.vendor},
+              {"architecture", m.architecture},
+              {"tier", TierName(m.tier)},
+              {"gles", m.gles},
+              {"alu", AluOrganisationName(m.fragment.alu.organisation)},
+              {"fragment_precision", PrecisionModeName(m.fragment.precision.mode)},
+              {"market_share_percent", Number(m.market_share_percent.value)},
+              {"seed_flops_per_tex", Number(m.seed_flops_per_tex.value)}};
+}
+
 }  // namespace tierlint

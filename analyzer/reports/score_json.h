@@ -2,11 +2,14 @@
 #pragma once
 
 #include "cost/cost_engine.h"
-#include "reports/json_util.h"
+#include "core/json.h"
 
 namespace tierlint {
 
 Json PipeCyclesToJson(const PipeCycles& cycles);
 Json ScoreToJson(const GpuScore& score, const std::string& main_file);
+
+// What `tierlint models` and the report's "models" list say of a model.
+Json ModelSummaryJson(const GpuModel& model);
 
 }  // namespace tierlint

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "reports/json_util.h"
+#include "core/json.h"
 
 namespace tierlint {
 

@@ -1,0 +1,143 @@
+#include "driver/file_result.h"
+
+#include <algorithm>
+
+#include "core/diagnostic_json.h"
+#include "core/file_io.h"
+#include "core/hash.h"
+#include "cost/support.h"
+#include "driver/file_variants.h"
+#include "driver/model_selection.h"
+#include "findings/finding_set.h"
+#include "reports/profile_json.h"
+#include "reports/score_json.h"
+
+namespace tierlint {
+namespace {
+
+// The tier's budget with the config's "budgets" overrides for that tier.
+TierBudget BudgetFor(const ModelSet& models, Tier tier, const LintConfig& config) {
+  TierBudget budget = models.budget(tier);
+  auto override_it = config.budgets.find(TierName(tier));
+  if (override_it != config.budgets.end()) {
+    const BudgetOverride& o = override_it->second;
+    if (o.width) budget.width = {*o.width, config.path, "estimated", "user budget"};
+    if (o.height) budget.height = {*o.height, config.path, "estimated", "user budget"};
+    if (o.fps) budget.fps = {*o.fps, config.path, "estimated", "user budget"};
+    if (o.overdraw) budget.overdraw = {*o.overdraw, config.path, "estimated", "user budget"};
+  }
+  return budget;
+}
+
+}  // namespace
+
+Json DiagnosticsJson(const std::vector<Diagnostic>& diagnostics) {
+  Json out = Json::array();
+  for (const Diagnostic& d : diagnostics) out.push_back(DiagnosticToJson(d));
+  return out;
+}
+
+Json FileResultToJson(const FileResult& r) {
+  Json j;
+  j["entries"] = r.entries;
+  Json findings = Json::array();
+  for (const auto& [f, file, variant] : r.findings)
+    findings.push_back({{"finding", FindingToJson(f)}, {"file", file}, {"variant", variant}});
+  j["findings"] = findings;
+  Json suppressions = Json::array();
+  for (const Suppression& s : r.suppressions) suppressions.push_back(SuppressionToJson(s));
+  j["suppressions"] = suppressions;
+  j["bad_input"] = r.bad_input;
+  Json included = Json::array();
+  for (const auto& [path, hash] : r.included) included.push_back({path, hash});
+  j["included"] = included;
+  return j;
+}
+
+FileResult FileResultFromJson(const Json& j) {
+  FileResult r;
+  for (const Json& e : j.at("entries")) r.entries.push_back(e);
+  for (const Json& f : j.at("findings"))
+    r.findings.emplace_back(FindingFromJson(f.at("finding")), f.at("file").get<std::string>(),
+                            f.at("variant").get<std::string>());
+  for (const Json& s : j.at("suppressions")) r.suppressions.push_back(SuppressionFromJson(s));
+  r.bad_input = j.at("bad_input").get<bool>();
+  for (const Json& i : j.at("included"))
+    r.included.emplace_back(i.at(0).get<std::string>(), i.at(1).get<std::string>());
+  return r;
+}
+
+FileResult ProcessFile(const std::string& file, size_t file_index, const RunOptions& options,
+                       const ModelSet& models, const std::vector<const GpuModel*>& selected,
+                       const std::vector<GpuScore>& baseline_scores, const LintConfig& config) {
+  FileResult result;
+  std::vector<AnalyzedInput> variants = AnalyzeFileVariants(file, options, config);
+  std::vector<std::string> included;
+  bool suppressions_read = false;
+  for (size_t v = 0; v < variants.size(); ++v) {
+    AnalyzedInput& input = variants[v];
+    if (input.status != InputStatus::kOk) result.bad_input = true;
+    for (const std::string& inc : input.included_files)
+      if (std::find(included.begin(), included.end(), inc) == included.end())
+        included.push_back(inc);
+    Json j;
+    j["file"] = input.file;
+    j["file_index"] = file_index;
+    j["stage"] = StageName(input.stage);
+    j["language"] = LanguageToJson(input.language);
+    j["status"] = InputStatusName(input.status);
+    j["variant"] = {{"name", input.variant_name}, {"index", v}, {"defines", input.variant_defines}};
+    j["diagnostics"] = DiagnosticsJson(input.diagnostics);
+    if (input.identical_to >= 0)
+      j["identical_to"] = {{"file", input.file},
+                           {"variant", variants[input.identical_to].variant_name}};
+    if (input.analysis) {
+      input.analysis->set_user_ranges(config.ranges);
+      if (options.lint && !suppressions_read) {
+        suppressions_read = true;
+        for (Suppression& s : ParseSuppressions(input.source, input.file))
+          result.suppressions.push_back(std::move(s));
+      }
+      j["profile"] = ProfileToJson(*input.analysis);
+      Json gpus = Json::array();
+      std::vector<GpuScore> scores;
+      for (size_t i = 0; i < selected.size(); ++i) {
+        const GpuModel& m = *selected[i];
+        const TierBudget budget = BudgetFor(models, m.tier, config);
+        GpuScore score = ScoreOnModel(*input.analysis, m, budget);
+        score.unsupported = UnsupportedReason(m, input.language, *input.analysis);
+        Json s = ScoreToJson(score, input.file);
+        if (!baseline_scores.empty() && baseline_scores[i].stage == score.stage)
+          s["percent_of_baseline"] = Number(PercentOfBaseline(score, baseline_scores[i]));
+        gpus.push_back(s);
+        scores.push_back(score);
+      }
+      j["gpus"] = gpus;
+      j["hazards"] = HazardsToJson(*input.analysis, selected);
+      if (options.lint) {
+        // The rules judge the GPUs this input's config chose (the run scores
+        // the union of every input's choice), unless --gpu / --tier chose.
+        std::vector<const GpuModel*> judged;
+        std::vector<GpuScore> judged_scores;
+        for (size_t i = 0; i < selected.size(); ++i)
+          if (options.models_from_command_line || ConfigWantsModel(config, *selected[i])) {
+            judged.push_back(selected[i]);
+            judged_scores.push_back(scores[i]);
+          }
+        for (Finding& f : RunRules(*input.analysis, input, judged, judged_scores, config.rules))
+          result.findings.emplace_back(std::move(f), input.file, input.variant_name);
+      }
+      // The analysis is dropped here: only the JSON entry is kept (memory stays
+      // flat however many variants a file has).
+      input.analysis.reset();
+    }
+    result.entries.push_back(std::move(j));
+  }
+  for (const std::string& path : included) {
+    const std::optional<std::string> bytes = ReadFile(path);
+    result.included.emplace_back(path, bytes ? HashHex(*bytes) : "");
+  }
+  return result;
+}
+
+}  // namespace tierlint

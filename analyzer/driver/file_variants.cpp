@@ -1,0 +1,73 @@
+#include "driver/file_variants.h"
+
+#include <unordered_map>
+
+#include "core/hash.h"
+#include "frontend/compiler.h"
+#include "frontend/variants.h"
+
+namespace tierlint {
+
+std::vector<AnalyzedInput> AnalyzeFileVariants(const std::string& path, const RunOptions& options,
+                                               const LintConfig& config) {
+  std::vector<AnalyzedInput> out;
+  LoadedFile file;
+  AnalyzedInput failed;
+  if (!LoadInput(path, options.input, &file, &failed)) {
+    out.push_back(std::move(failed));
+    return out;
+  }
+  std::vector<VariantAxis> axes;
+  if (file.kind != SourceKind::kSpirv) axes = FindPragmaAxes(file.source);
+  for (const std::vector<std::string>& keywords : config.variants) {
+    VariantAxis axis;
+    axis.origin = "config";
+    axis.keywords = keywords;
+    AddUserAxis(std::move(axis), &axes);
+  }
+  for (const std::string& text : options.variant_axes)
+    AddUserAxis(ParseVariantAxis(text, "command line"), &axes);
+  auto variants = ExpandVariants(axes, options.max_variants);
+  if (!variants) {
+    failed.file = path;
+    failed.stage = file.stage;
+    failed.diagnostics.push_back({Severity::kError, {path}, variants.error()});
+    out.push_back(std::move(failed));
+    return out;
+  }
+  std::unordered_map<uint64_t, int> first_with_text;
+  for (const Variant& variant : *variants) {
+    CompileOptions compile = options.input.compile;
+    for (const std::string& dir : config.include_dirs) compile.include_dirs.push_back(dir);
+    for (const std::string& d : config.defines) {
+      const auto eq = d.find('=');
+      compile.defines.push_back({d.substr(0, eq), eq == std::string::npos ? "" : d.substr(eq + 1)});
+    }
+    for (const std::string& define : variant.defines) compile.defines.push_back({define, ""});
+    // Variants whose preprocessed text is the same compile to the same code.
+    int duplicate_of = -1;
+    if (variants->size() > 1) {
+      auto text = Preprocess({path, file.source, file.stage, file.kind}, compile);
+      if (text) {
+        auto [it, inserted] = first_with_text.emplace(Hash64(*text), static_cast<int>(out.size()));
+        if (!inserted) duplicate_of = it->second;
+      }
+    }
+    AnalyzedInput input;
+    if (duplicate_of >= 0) {
+      input.file = path;
+      input.stage = file.stage;
+      input.language = out[duplicate_of].language;
+      input.status = out[duplicate_of].status;
+      input.identical_to = duplicate_of;
+    } else {
+      input = AnalyzeSource(path, file.source, file.stage, file.kind, compile);
+    }
+    input.variant_name = variant.name;
+    input.variant_defines = variant.defines;
+    out.push_back(std::move(input));
+  }
+  return out;
+}
+
+}  // namespace tierlint

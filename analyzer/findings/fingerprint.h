@@ -1,0 +1,15 @@
+// Finding fingerprints, for baselines and SARIF partialFingerprints.
+#pragma once
+
+#include <string>
+
+namespace tierlint {
+
+// Stable identity of a finding for baselines and SARIF partialFingerprints: the
+// rule, the file, the message and the text of the line and its neighbours (not
+// the line number), so unrelated edits above it do not change it, and two
+// findings of one rule at one place (fetch-bound here, math-bound there) differ.
+std::string FindingFingerprint(const std::string& rule, const std::string& file, int line,
+                               const std::string& message);
+
+}  // namespace tierlint

@@ -1,0 +1,121 @@
+#include "findings/suppressions.h"
+
+#include <algorithm>
+#include <regex>
+#include <sstream>
+
+namespace tierlint {
+namespace {
+
+// The comma-separated names, with each one's 0-based offset in `text`.
+std::vector<std::pair<std::string, size_t>> SplitRules(const std::string& text) {
+  std::vector<std::pair<std::string, size_t>> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const size_t first = text.find_first_not_of(" \t", start);
+    if (first != std::string::npos && first < end) {
+      const size_t last = text.find_last_not_of(" \t\r", end - 1);
+      if (last != std::string::npos && last >= first)
+        out.push_back({text.substr(first, last - first + 1), first});
+    }
+    start = end + 1;
+  }
+  return out;
+}
+
+// Levenshtein distance, for "did you mean" on a misspelled rule id.
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string NearestRuleId(const std::string& name) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, name.size() / 3) + 1;
+  for (const Rule& rule : AllRules()) {
+    const size_t d = EditDistance(name, rule.info.id);
+    if (d < best_distance) {
+      best_distance = d;
+      best = rule.info.id;
+    }
+  }
+  return best;
+}
+
+bool Suppression::Covers(const Finding& f) const {
+  if (file != f.location.file) return false;
+  if (!rules.empty() && std::find(rules.begin(), rules.end(), f.rule) == rules.end())
+    return false;
+  switch (scope) {
+    case Suppression::Scope::kFile:
+      return true;
+    case Suppression::Scope::kLine:
+      return f.location.line == line;
+    case Suppression::Scope::kNextLine:
+      return f.location.line == line + 1;
+  }
+  return false;
+}
+
+std::vector<Suppression> ParseSuppressions(const std::string& source, const std::string& file) {
+  // `// tierlint: ...` to the end of the line, or `/* tierlint: ... */` (a block
+  // comment in front of code on the same line, or in a macro body).
+  static const std::regex kComment(
+      R"((?://|/\*)\s*tierlint:\s*(disable-next-line|disable-line|disable)\b(.*?)(?:\*/|$))");
+  std::vector<Suppression> out;
+  std::istringstream in(source);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::smatch m;
+    if (!std::regex_search(line, m, kComment)) continue;
+    Suppression s;
+    s.file = file;
+    s.line = number;
+    s.column = static_cast<int>(m.position(0)) + 1;
+    s.scope = m[1] == "disable-next-line" ? Suppression::Scope::kNextLine
+              : m[1] == "disable-line"    ? Suppression::Scope::kLine
+                                          : Suppression::Scope::kFile;
+    for (const auto& [name, offset] : SplitRules(m[2].str())) {
+      s.rules.push_back(name);
+      s.rule_columns.push_back(static_cast<int>(m.position(2) + offset) + 1);
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Json SuppressionToJson(const Suppression& s) {
+  return Json{{"scope", static_cast<int>(s.scope)},
+              {"rules", s.rules},
+              {"file", s.file},
+              {"line", s.line},
+              {"column", s.column},
+              {"rule_columns", s.rule_columns}};
+}
+
+Suppression SuppressionFromJson(const Json& j) {
+  Suppression s;
+  s.scope = static_cast<Suppression::Scope>(j.at("scope").get<int>());
+  s.rules = j.at("rules").get<std::vector<std::string>>();
+  s.file = j.at("file").get<std::string>();
+  s.line = j.at("line").get<int>();
+  s.column = j.value("column", 1);
+  s.rule_columns = j.value("rule_columns", std::vector<int>());
+  return s;
+}
+
+}  // namespace tierlint
