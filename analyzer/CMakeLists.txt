@@ -8,8 +8,22 @@ add_custom_command(OUTPUT ${TIERLINT_EMBEDDED}
   COMMAND ${CMAKE_COMMAND} -DINPUT_DIR=${PROJECT_SOURCE_DIR}/gpu_models -DOUTPUT=${TIERLINT_EMBEDDED}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${TIERLINT_MODEL_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+          ${PROJECT_SOURCE_DIR}/cmake/raw_string_literal.cmake
   COMMENT "Embedding gpu_models/")
-add_library(tierlint_lib STATIC ${TIERLINT_LIB_SOURCES} ${TIERLINT_EMBEDDED})
+# The HTML report's stylesheet and script, as reports/html/assets.h declares them.
+set(TIERLINT_HTML_ASSETS reports/html/report.css reports/html/report.js)
+list(TRANSFORM TIERLINT_HTML_ASSETS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/
+     OUTPUT_VARIABLE TIERLINT_HTML_ASSET_PATHS)
+list(JOIN TIERLINT_HTML_ASSETS "," TIERLINT_HTML_ASSET_LIST)
+set(TIERLINT_EMBEDDED_HTML ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_html_assets.cpp)
+add_custom_command(OUTPUT ${TIERLINT_EMBEDDED_HTML}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DINPUTS=${TIERLINT_HTML_ASSET_LIST}
+          -DSYMBOLS=kHtmlReportStyle,kHtmlReportScript -DHEADER=reports/html/assets.h
+          -DOUTPUT=${TIERLINT_EMBEDDED_HTML} -P ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
+  DEPENDS ${TIERLINT_HTML_ASSET_PATHS} ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
+          ${PROJECT_SOURCE_DIR}/cmake/raw_string_literal.cmake
+  COMMENT "Embedding reports/html/")
+add_library(tierlint_lib STATIC ${TIERLINT_LIB_SOURCES} ${TIERLINT_EMBEDDED} ${TIERLINT_EMBEDDED_HTML})
 target_include_directories(tierlint_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(tierlint_lib PUBLIC TIERLINT_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,9 @@
 #include <sstream>
 #include <vector>
 
+#include "cost/line_costs.h"
+#include "reports/html/assets.h"
+
 namespace tierlint {
 namespace {
 
@@ -114,73 +117,27 @@ class SourceFiles {
 
 bool IsVectorAlu(const std::string& alu) { return alu == "vec4" || alu == "wide_vector"; }
 
-// Per-line cycles of one model. The report gives, per source line, only
-// architecture-neutral counts (profile.lines: scalar simple ops, complex ops,
-// vector instructions, texture fetches) and, per model, the cycles of all the
-// emitted code (gpus[].cycles.total). The per-line cycles of a model are not in
-// it, so they are estimated by sharing the model's totals among the lines in
-// proportion to the work each line issues:
-//   simple_i  = total.alu_simple  * w_i / sum(w), w = vector instructions on
-//               vec4 and wide-vector ALUs (what they issue), scalar simple ops
-//               on the others
-//   complex_i = total.alu_complex * c_i / sum(c), c = complex ops
-//   alu_i     = total.alu * (simple_i + complex_i) / (total.alu_simple + total.alu_complex)
-//               (= simple_i + complex_i where complex ops share the issue slot;
-//               scaled down where they have their own slot and total.alu is the
-//               larger of the two)
-//   tex_i     = total.tex * t_i / sum(t), t = fetches
-// so sum(alu_i) = total.alu and sum(tex_i) = total.tex: the heat map adds up
-// to the JSON's totals. What it cannot see per line: FP16 vs FP32 issue rates,
-// unfused multiply-adds, the cycles of each complex op kind, and the cube /
-// dependent / LOD multipliers of each fetch; a line is exact when its ops cost
-// what the shader's average op costs on that model. Cycles that no line can
-// take (a total with no weight on any line) are returned as unattributed.
-struct LineCycles {
-  std::vector<double> alu, tex;
-  double unattributed_alu = 0, unattributed_tex = 0;
-};
-
-LineCycles DistributeCycles(const Json& lines, const Json& total, bool vector_alu) {
-  const size_t n = lines.size();
-  std::vector<double> simple_w(n), complex_w(n), tex_w(n);
-  double simple_sum = 0, complex_sum = 0, tex_sum = 0;
-  for (size_t i = 0; i < n; ++i) {
+// The report's per-line counts and a model's totals, for the heat map's
+// per-line cycles (cost/line_costs.h shares the totals among the lines).
+std::vector<LineWork> LineWorkOf(const Json& lines) {
+  std::vector<LineWork> work(lines.size());
+  for (size_t i = 0; i < lines.size(); ++i) {
     const Json& alu = Child(lines[i], "alu");
-    simple_w[i] = NumberAt(alu, vector_alu ? "vector_instructions" : "simple");
-    complex_w[i] = NumberAt(alu, "complex");
-    tex_w[i] = NumberAt(lines[i], "tex");
-    simple_sum += simple_w[i];
-    complex_sum += complex_w[i];
-    tex_sum += tex_w[i];
+    work[i].simple = NumberAt(alu, "simple");
+    work[i].complex = NumberAt(alu, "complex");
+    work[i].vector_instructions = NumberAt(alu, "vector_instructions");
+    work[i].tex = NumberAt(lines[i], "tex");
   }
-  if (simple_sum <= 0) {  // no vector instruction counted: fall back to scalar ops
-    simple_sum = 0;
-    for (size_t i = 0; i < n; ++i) {
-      simple_w[i] = NumberAt(Child(lines[i], "alu"), vector_alu ? "simple" : "vector_instructions");
-      simple_sum += simple_w[i];
-    }
-  }
-  const double alu_simple = NumberAt(total, "alu_simple");
-  const double alu_complex = NumberAt(total, "alu_complex");
-  const double alu = NumberAt(total, "alu");
-  const double tex = NumberAt(total, "tex");
-  const double issued = alu_simple + alu_complex;
-  const double alu_scale = issued > 0 ? alu / issued : 0;
-  LineCycles out;
-  out.alu.assign(n, 0);
-  out.tex.assign(n, 0);
-  double simple_taken = 0, complex_taken = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const double s = simple_sum > 0 ? alu_simple * simple_w[i] / simple_sum : 0;
-    const double c = complex_sum > 0 ? alu_complex * complex_w[i] / complex_sum : 0;
-    simple_taken += s;
-    complex_taken += c;
-    out.alu[i] = (s + c) * alu_scale;
-    out.tex[i] = tex_sum > 0 ? tex * tex_w[i] / tex_sum : 0;
-  }
-  out.unattributed_alu = std::max(0.0, (issued - simple_taken - complex_taken) * alu_scale);
-  out.unattributed_tex = tex_sum > 0 ? 0 : tex;
-  return out;
+  return work;
+}
+
+PipeTotals PipeTotalsOf(const Json& total) {
+  PipeTotals totals;
+  totals.alu = NumberAt(total, "alu");
+  totals.alu_simple = NumberAt(total, "alu_simple");
+  totals.alu_complex = NumberAt(total, "alu_complex");
+  totals.tex = NumberAt(total, "tex");
+  return totals;
 }
 
 Json PipeJson(const Json& cycles) {
@@ -224,7 +181,8 @@ Json ScoreJson(const Json& gpu, const Json& lines, bool vector_alu) {
   s["percent_of_baseline"] = Child(gpu, "percent_of_baseline").is_number()
                                  ? Number(NumberAt(gpu, "percent_of_baseline"))
                                  : Json(nullptr);
-  const LineCycles heat = DistributeCycles(lines, Child(cycles, "total"), vector_alu);
+  const LineCycles heat = DistributeCyclesOverLines(
+      LineWorkOf(lines), PipeTotalsOf(Child(cycles, "total")), vector_alu);
   Json alu = Json::array(), tex = Json::array();
   for (size_t i = 0; i < heat.alu.size(); ++i) {
     alu.push_back(Number(heat.alu[i]));
@@ -410,9 +368,6 @@ std::string EscapeHtml(const std::string& text) {
   return out;
 }
 
-// kStyle and kScript: the page's CSS and JavaScript.
-#include "reports/html_report.inc"
-
 }  // namespace
 
 Json HtmlData(const Json& report, const HtmlOptions& options) {
@@ -550,8 +505,10 @@ std::string RenderHtml(const Json& report, const HtmlOptions& options) {
       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
       "style-src 'unsafe-inline'; script-src 'unsafe-inline'; img-src data:\">\n";
   html += "<meta name=\"generator\" content=\"tierlint " + EscapeHtml(version) + "\">\n";
-  html += "<title>tierlint report</title>\n<style>\n";
-  html += kStyle;
+  // The blank line that opens the style and the script blocks is part of the
+  // page's bytes (both were once C++ literals starting with a line break).
+  html += "<title>tierlint report</title>\n<style>\n\n";
+  html += kHtmlReportStyle;
   html += "</style>\n</head>\n<body>\n";
   html += "<a class=\"skip\" href=\"#main\">Skip to the report</a>\n";
   html += "<header class=\"top\"><h1>tierlint report</h1><p id=\"subtitle\">tierlint " +
@@ -571,8 +528,8 @@ std::string RenderHtml(const Json& report, const HtmlOptions& options) {
   html += "</main>\n<div id=\"tip\" role=\"tooltip\" hidden></div>\n";
   html += "<script type=\"application/json\" id=\"tierlint-data\">";
   html += ScriptSafeJson(data);
-  html += "</script>\n<script>\n";
-  html += kScript;
+  html += "</script>\n<script>\n\n";
+  html += kHtmlReportScript;
   html += "</script>\n</body>\n</html>\n";
   return html;
 }

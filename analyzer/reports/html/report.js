@@ -1,128 +1,3 @@
-// The HTML report's CSS and JavaScript, included by html_report.cpp (inside its
-// anonymous namespace). The script reads the JSON block with id tierlint-data
-// (HtmlData in html_report.h) and draws every section from it; it computes no
-// costs itself: every number it shows is in that block.
-
-const char kStyle[] = R"TLCSS(
-:root {
-  --fg: #1b1f24; --muted: #57606a; --rule: #d0d7de; --bg: #ffffff; --panel: #f6f8fa;
-  --accent: #0a58ca; --focus: #0a58ca;
-  --b0: #cdeccc; --b1: #e6f4bf; --b2: #fff0a8; --b3: #ffcf8a; --b4: #f8a27c; --b5: #e5645c;
-  --bn: #eceff1;
-  --h1: #fff6d5; --h2: #ffe8a3; --h3: #ffd17a; --h4: #ffb15e; --h5: #fb8c4c; --h6: #ee6a45;
-  --simple: #4e79a7; --complex: #8f5fc4; --tex: #e08214; --vary: #4f9a46;
-  --pos: #c0392b; --neg: #1f6fb2;
-  --mono: ui-monospace, "SFMono-Regular", Menlo, Consolas, "DejaVu Sans Mono", "Liberation Mono", monospace;
-}
-* { box-sizing: border-box; }
-html { color: var(--fg); background: var(--bg); }
-body { margin: 0; font: 14px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, "Noto Sans", "DejaVu Sans", sans-serif; }
-a { color: var(--accent); }
-:focus-visible { outline: 2px solid var(--focus); outline-offset: 1px; }
-.skip { position: absolute; left: -999px; top: 0; background: var(--bg); padding: 4px 8px; z-index: 10; }
-.skip:focus { left: 8px; }
-.sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
-header.top { padding: 12px 20px 0; border-bottom: 1px solid var(--rule); background: var(--panel); }
-header.top h1 { margin: 0; font-size: 20px; }
-header.top p { margin: 2px 0 8px; color: var(--muted); }
-nav ul { list-style: none; display: flex; flex-wrap: wrap; gap: 4px 18px; margin: 0; padding: 0 0 8px; }
-main { padding: 0 20px 40px; }
-section { margin-top: 22px; }
-h2 { font-size: 17px; margin: 0 0 6px; border-bottom: 1px solid var(--rule); padding-bottom: 3px; }
-h3 { font-size: 15px; margin: 16px 0 6px; }
-p.lead, p.note { color: var(--muted); margin: 4px 0 8px; max-width: 110ch; }
-.warn { background: #fff4ce; border: 1px solid #e0c060; padding: 6px 10px; }
-.controls { display: flex; flex-wrap: wrap; gap: 6px 16px; align-items: center; margin: 6px 0 10px; }
-.controls label { display: inline-flex; gap: 6px; align-items: center; }
-select, input[type=search], button { font: inherit; }
-.scroll { overflow-x: auto; max-width: 100%; position: relative; }
-table { border-collapse: collapse; }
-table.matrix { font-size: 12px; }
-table.matrix th, table.matrix td { border: 1px solid var(--rule); padding: 2px 5px; }
-table.matrix thead th { position: sticky; top: 0; background: var(--panel); z-index: 1; vertical-align: bottom; }
-table.matrix th.rowh { text-align: left; font-weight: normal; white-space: nowrap; background: var(--bg); }
-table.matrix td.cell { text-align: right; white-space: nowrap; font-variant-numeric: tabular-nums; min-width: 64px; }
-table.matrix td.cell .n { font-weight: 600; }
-table.matrix td.cell .sub { color: #30363d; font-size: 11px; }
-table.matrix td.cell.same { font-style: italic; }
-table.matrix td.bad { color: #8a1c1c; background: #fbe9e9; }
-.b0 { background: var(--b0); } .b1 { background: var(--b1); } .b2 { background: var(--b2); }
-.b3 { background: var(--b3); } .b4 { background: var(--b4); } .b5 { background: var(--b5); }
-.bn { background: var(--bn); }
-.nr { background: repeating-linear-gradient(135deg, var(--bn) 0 6px, transparent 6px 12px); color: #555; }
-button.link { background: none; border: 0; padding: 0; color: var(--accent); cursor: pointer; text-align: left; text-decoration: underline; }
-button.sort { background: none; border: 0; padding: 0; cursor: pointer; font-weight: 600; color: var(--fg); }
-button.sort::after { content: " \2195"; color: var(--muted); }
-th[aria-sort=ascending] button.sort::after { content: " \2191"; color: var(--fg); }
-th[aria-sort=descending] button.sort::after { content: " \2193"; color: var(--fg); }
-.tier { display: block; font-weight: normal; color: var(--muted); font-size: 11px; }
-.swatches { display: flex; flex-wrap: wrap; gap: 4px 10px; margin: 4px 0; font-size: 12px; }
-.swatch { display: inline-block; width: 14px; height: 14px; border: 1px solid #999; vertical-align: middle; margin-right: 4px; }
-.summary { background: var(--panel); border: 1px solid var(--rule); padding: 6px 10px; margin: 6px 0; max-width: 120ch; }
-.plots { display: flex; flex-wrap: wrap; gap: 12px 28px; align-items: flex-start; }
-figure { margin: 0; }
-figcaption { font-weight: 600; margin-bottom: 2px; }
-svg text { font: 11px system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif; fill: var(--fg); }
-svg .axis { stroke: #8c959f; stroke-width: 1; }
-svg .grid { stroke: #e6e9ec; stroke-width: 1; }
-details { margin: 4px 0; }
-details table { font-size: 12px; }
-details td, details th { border: 1px solid var(--rule); padding: 1px 5px; text-align: right; }
-table.src { border-collapse: collapse; font: 12px/1.5 var(--mono); width: 100%; margin-bottom: 10px; }
-table.src caption { text-align: left; font: 600 13px/1.6 system-ui, sans-serif; padding: 4px 0; }
-table.src th { font: 600 11px system-ui, sans-serif; text-align: right; color: var(--muted); padding: 0 6px; border-bottom: 1px solid var(--rule); }
-table.src td { padding: 0 6px; vertical-align: top; }
-table.src td.gut { width: 3.2em; white-space: nowrap; text-align: left; }
-table.src td.ln { color: var(--muted); text-align: right; width: 3.5em; }
-table.src td.cy { text-align: right; width: 4.5em; font-variant-numeric: tabular-nums; }
-table.src td.bar { width: 90px; }
-table.src td.code { white-space: pre; tab-size: 4; width: 100%; }
-table.src tr.line:hover td, table.src tr.line:focus td { box-shadow: inset 0 1px 0 #0a58ca55, inset 0 -1px 0 #0a58ca55; }
-table.src tr.line:focus { outline: 2px solid var(--focus); outline-offset: -2px; }
-tr.h1 td.code, tr.h1 td.cy { background: var(--h1); } tr.h2 td.code, tr.h2 td.cy { background: var(--h2); }
-tr.h3 td.code, tr.h3 td.cy { background: var(--h3); } tr.h4 td.code, tr.h4 td.cy { background: var(--h4); }
-tr.h5 td.code, tr.h5 td.cy { background: var(--h5); } tr.h6 td.code, tr.h6 td.cy { background: var(--h6); }
-.hb { display: inline-block; height: 9px; vertical-align: middle; }
-.hb.a { background: var(--simple); } .hb.t { background: var(--tex); }
-.mk { display: inline-block; min-width: 1.3em; text-align: center; font: 700 10px/14px system-ui, sans-serif; border-radius: 3px; margin-right: 1px; color: #fff; }
-.mk.error { background: #b42318; } .mk.warning { background: #b54708; } .mk.note { background: #475467; }
-.mk.hz { background: #6941c6; } .mk.reg { background: #0e7490; }
-.mk.off { opacity: .45; }
-tr.ann td { padding: 2px 6px 4px 7.2em; font: 12px/1.4 system-ui, sans-serif; background: #fafbfc; border-left: 3px solid #b54708; }
-tr.ann .msg { margin: 1px 0; }
-tr.ann .msg.off { color: var(--muted); }
-tr.ann ul { margin: 0 0 2px 18px; padding: 0; color: #30363d; }
-tr.foot td { border-top: 1px solid var(--rule); font: 12px system-ui, sans-serif; color: var(--muted); }
-table.kw td, table.kw th { border: 1px solid var(--rule); padding: 2px 6px; font-size: 12px; }
-table.kw td.d { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
-.p1 { background: #fbe3df; } .p2 { background: #f6beb5; } .p3 { background: #ee8f80; }
-.n1 { background: #e1edf8; } .n2 { background: #bcd7ef; } .n3 { background: #86b6e0; }
-table.findings { font-size: 12px; width: 100%; }
-table.findings th, table.findings td { border: 1px solid var(--rule); padding: 2px 6px; vertical-align: top; text-align: left; }
-table.findings td.sev { white-space: nowrap; }
-table.findings ul { margin: 2px 0 0 16px; padding: 0; color: #30363d; }
-#tip { position: fixed; z-index: 20; max-width: 480px; background: #ffffff; border: 1px solid #8c959f; box-shadow: 0 2px 8px #0003; padding: 6px 9px; font-size: 12px; pointer-events: none; }
-#tip b { font-weight: 600; }
-#tip div { margin: 1px 0; }
-@media print {
-  .skip, nav, .controls, #tip, noscript, button.sort::after { display: none !important; }
-  body { font-size: 10pt; }
-  header.top { background: none; }
-  main { padding: 0; }
-  .scroll { overflow: visible; }
-  table.matrix thead th { position: static; }
-  tr, figure { break-inside: avoid; }
-  h2, h3 { break-after: avoid; }
-  a, button.link { color: inherit; text-decoration: none; }
-  * { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
-  table.src tr.line:focus { outline: none; }
-  table.matrix { font-size: 7pt; }
-  table.matrix td.cell { min-width: 0; }
-  table.src td.code { white-space: pre-wrap; }
-}
-)TLCSS";
-
-const char kScript[] = R"TLJS(
 (function () {
 'use strict';
 var D = JSON.parse(document.getElementById('tierlint-data').textContent);
@@ -656,8 +531,7 @@ function hideTip() {
   tip.hidden = true;
   document.querySelectorAll('tr[aria-describedby]').forEach(function (t) { t.removeAttribute('aria-describedby'); });
 }
-)TLJS"
-                       R"TLJS(
+
 // ---- plots ---------------------------------------------------------------
 function niceStep(max, n) {
   var raw = max / (n || 5), p = Math.pow(10, Math.floor(Math.log(raw) / Math.LN10)), r = raw / p;
@@ -966,4 +840,3 @@ renderLegend();
 document.addEventListener('keydown', function (e) { if (e.key === 'Escape') hideTip(); });
 document.documentElement.setAttribute('data-ready', 'true');
 })();
-)TLJS";
