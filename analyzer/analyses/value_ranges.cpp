@@ -1,9 +1,7 @@
 #include "analyses/value_ranges.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <iterator>
 
 #include <glslang/SPIRV/GLSL.std.450.h>
@@ -19,155 +17,6 @@ constexpr uint32_t kWidenAfter = 2;
 constexpr size_t kMaxPasses = 200;
 // Numbers with more scalar components than this are not tracked (fuzzed types).
 constexpr uint32_t kMaxComponents = 64;
-
-double LoSum(double a, double b) {
-  const double s = a + b;
-  return std::isnan(s) ? -kInf : s;
-}
-double HiSum(double a, double b) {
-  const double s = a + b;
-  return std::isnan(s) ? kInf : s;
-}
-// A product bound: 0 * inf is 0 (extended interval arithmetic).
-double Product(double a, double b) { return (a == 0 || b == 0) ? 0.0 : a * b; }
-
-// An interval with explicit knowledge of each bound.
-Interval Bounds(double lo, bool lo_known, double hi, bool hi_known) {
-  Interval r{lo, hi};
-  r.lo_known = lo_known;
-  r.hi_known = hi_known;
-  return r;
-}
-
-bool FullyKnown(const Interval& a) { return a.LoKnown() && a.HiKnown(); }
-
-// A bound chosen between two candidates, with its knowledge: the winner's, or
-// either's on a tie (the same number is justified by the known one).
-struct Bound {
-  double value;
-  bool known;
-};
-Bound Lower(Bound a, Bound b) {
-  if (a.value == b.value) return {a.value, a.known || b.known};
-  return a.value < b.value ? a : b;
-}
-Bound Upper(Bound a, Bound b) {
-  if (a.value == b.value) return {a.value, a.known || b.known};
-  return a.value > b.value ? a : b;
-}
-Interval FromBounds(Bound lo, Bound hi) { return Bounds(lo.value, lo.known, hi.value, hi.known); }
-Bound LoOf(const Interval& a) { return {a.lo, a.LoKnown()}; }
-Bound HiOf(const Interval& a) { return {a.hi, a.HiKnown()}; }
-
-bool AnyEmpty(std::initializer_list<Interval> intervals) {
-  for (const Interval& i : intervals)
-    if (i.empty()) return true;
-  return false;
-}
-
-Interval Monotone(const Interval& a, double (*f)(double)) {
-  if (a.empty()) return a;
-  return Bounds(f(a.lo), a.LoKnown(), f(a.hi), a.HiKnown());
-}
-
-Interval Abs(const Interval& a) {
-  if (a.empty() || a.lo >= 0) return a;
-  if (a.hi <= 0) return Negate(a);
-  // The 0 is only where the input's range crosses 0: as known as that range.
-  return FromBounds({0.0, FullyKnown(a)}, Upper({-a.lo, a.LoKnown()}, HiOf(a)));
-}
-
-Interval Min(const Interval& a, const Interval& b) {
-  if (AnyEmpty({a, b})) return Interval::Empty();
-  return FromBounds(Lower(LoOf(a), LoOf(b)), Lower(HiOf(a), HiOf(b)));
-}
-
-Interval Max(const Interval& a, const Interval& b) {
-  if (AnyEmpty({a, b})) return Interval::Empty();
-  return FromBounds(Upper(LoOf(a), LoOf(b)), Upper(HiOf(a), HiOf(b)));
-}
-
-// Clipping to [0, +inf): a bound raised to 0 is as known as the bound was.
-Interval NonNegativePart(const Interval& a) {
-  if (a.empty()) return a;
-  return Bounds(std::max(a.lo, 0.0), a.LoKnown(), std::max(a.hi, 0.0), a.HiKnown());
-}
-
-Interval Sqrt(const Interval& a) {
-  if (a.empty()) return a;
-  const Interval p = NonNegativePart(a);
-  return Bounds(std::sqrt(p.lo), p.LoKnown(), std::sqrt(p.hi), p.HiKnown());
-}
-
-Interval Log2(const Interval& a) {
-  if (a.empty()) return a;
-  const Interval p = NonNegativePart(a);
-  return Bounds(std::log2(p.lo), p.LoKnown(), std::log2(p.hi), p.HiKnown());  // log2(0) = -inf
-}
-
-Interval Exp2(const Interval& a) {
-  if (a.empty()) return a;
-  return Bounds(std::exp2(a.lo), a.LoKnown(), std::exp2(a.hi), a.HiKnown());
-}
-
-Interval Pow(const Interval& x, const Interval& y) {
-  if (AnyEmpty({x, y})) return Interval::Empty();
-  if (y.lo == y.hi) {
-    if (y.lo == 1) return x;
-    if (y.lo == 2) return Square(x);
-    if (y.lo == 0) return Interval::Point(1);
-  }
-  // pow(x, y) = exp2(y * log2(x)), undefined for x < 0.
-  return Exp2(Mul(y, Log2(x)));
-}
-
-Interval Fract(const Interval& a) {
-  if (a.empty()) return a;
-  if (std::isfinite(a.lo) && std::isfinite(a.hi) && std::floor(a.lo) == std::floor(a.hi))
-    return {a.lo - std::floor(a.lo), a.hi - std::floor(a.lo)};
-  return {0.0, 1.0};
-}
-
-Interval Sign(const Interval& a) {
-  if (a.empty()) return a;
-  if (a.lo > 0) return Interval::Point(1);
-  if (a.hi < 0) return Interval::Point(-1);
-  return {a.lo >= 0 ? 0.0 : -1.0, a.hi <= 0 ? 0.0 : 1.0};
-}
-
-Interval Clamp11(double (*f)(double), const Interval& a, bool decreasing) {
-  if (a.empty()) return a;
-  const double lo = std::clamp(a.lo, -1.0, 1.0), hi = std::clamp(a.hi, -1.0, 1.0);
-  return decreasing ? Interval{f(hi), f(lo)} : Interval{f(lo), f(hi)};
-}
-
-// A normalized component keeps the sign of the input component.
-Interval NormalizedComponent(const Interval& a) {
-  if (a.empty()) return a;
-  if (a.lo == 0 && a.hi == 0) return Bounds(0, FullyKnown(a), 0, FullyKnown(a));
-  // +-1 holds whatever the input; a 0 bound is the input's sign, as known as it.
-  return Bounds(a.lo >= 0 ? 0.0 : -1.0, a.lo >= 0 ? a.LoKnown() : true, a.hi <= 0 ? 0.0 : 1.0,
-                a.hi <= 0 ? a.HiKnown() : true);
-}
-
-Interval Mod(const Interval& x, const Interval& y) {
-  if (AnyEmpty({x, y})) return Interval::Empty();
-  // GLSL mod: x - y * floor(x / y), with the sign of y.
-  if (y.lo > 0) {
-    if (x.lo >= 0 && x.hi < y.lo) return x;
-    return {0.0, y.hi};
-  }
-  if (y.hi < 0) return {y.lo, 0.0};
-  const double m = y.MaxAbs();
-  return {-m, m};
-}
-
-Interval Rem(const Interval& x, const Interval& y) {
-  if (AnyEmpty({x, y})) return Interval::Empty();
-  // The sign of x, magnitude below |y|.
-  const double m = std::min(y.MaxAbs(), x.MaxAbs());
-  return {x.lo >= 0 ? 0.0 : -m, x.hi <= 0 ? 0.0 : m};
-}
 
 // Widening with thresholds (Blanchet et al. 2003, "A static analyzer for large
 // safety-critical software"): a growing bound jumps to the next of these, so a
@@ -198,186 +47,14 @@ Interval C(const ValueRange& r, size_t i) {
   return i < r.components.size() ? r.components[i] : Interval::Everything();
 }
 
-double ScaledLength(double length, double factor) { return Product(length, factor); }
+double ScaledLength(double length, double factor) { return BoundProduct(length, factor); }
 
 }  // namespace
-
-bool Interval::unknown() const { return lo == -kInf && hi == kInf; }
-
-bool Interval::Near(double center, double epsilon) const {
-  return !empty() && lo < center + epsilon && hi > center - epsilon;
-}
-
-double Interval::MaxAbs() const { return empty() ? 0.0 : std::max(std::fabs(lo), std::fabs(hi)); }
-
-double Interval::MinAbs() const {
-  if (empty()) return 0.0;
-  if (Contains(0)) return 0.0;
-  return std::min(std::fabs(lo), std::fabs(hi));
-}
-
-bool Interval::operator==(const Interval& other) const {
-  if (empty() && other.empty()) return true;
-  return lo == other.lo && hi == other.hi && LoKnown() == other.LoKnown() &&
-         HiKnown() == other.HiKnown();
-}
-
-Interval Hull(const Interval& a, const Interval& b) {
-  if (a.empty()) return b;
-  if (b.empty()) return a;
-  return FromBounds(Lower(LoOf(a), LoOf(b)), Upper(HiOf(a), HiOf(b)));
-}
-
-Interval Intersect(const Interval& a, const Interval& b) {
-  if (AnyEmpty({a, b})) return Interval::Empty();
-  return FromBounds(Upper(LoOf(a), LoOf(b)), Lower(HiOf(a), HiOf(b)));
-}
-
-Interval Add(const Interval& a, const Interval& b) {
-  if (AnyEmpty({a, b})) return Interval::Empty();
-  return Bounds(LoSum(a.lo, b.lo), a.LoKnown() && b.LoKnown(), HiSum(a.hi, b.hi),
-                a.HiKnown() && b.HiKnown());
-}
-
-Interval Negate(const Interval& a) {
-  if (a.empty()) return a;
-  return Bounds(-a.hi, a.HiKnown(), -a.lo, a.LoKnown());
-}
-
-Interval Sub(const Interval& a, const Interval& b) { return Add(a, Negate(b)); }
-
-namespace {
-
-// A product of two bounds; known when both are, or when a known factor is an
-// exact 0 (0 * x = 0 whatever x is).
-Bound ProductBound(Bound x, Bound y) {
-  const bool known = (x.known && y.known) || (x.known && x.value == 0) || (y.known && y.value == 0);
-  return {Product(x.value, y.value), known};
-}
-
-}  // namespace
-
-Interval Mul(const Interval& a, const Interval& b) {
-  if (AnyEmpty({a, b})) return Interval::Empty();
-  const Bound p[4] = {ProductBound(LoOf(a), LoOf(b)), ProductBound(LoOf(a), HiOf(b)),
-                      ProductBound(HiOf(a), LoOf(b)), ProductBound(HiOf(a), HiOf(b))};
-  Bound lo = p[0], hi = p[0];
-  for (const Bound& q : p) {
-    lo = Lower(lo, q);
-    hi = Upper(hi, q);
-  }
-  return FromBounds(lo, hi);
-}
-
-Interval Square(const Interval& a) {
-  if (a.empty()) return a;
-  if (a.lo >= 0) return Bounds(Product(a.lo, a.lo), a.LoKnown(), Product(a.hi, a.hi), a.HiKnown());
-  if (a.hi <= 0) return Bounds(Product(a.hi, a.hi), a.HiKnown(), Product(a.lo, a.lo), a.LoKnown());
-  // As in Abs: the 0 says only that the input's range crosses 0.
-  return FromBounds({0.0, FullyKnown(a)},
-                    Upper({Product(a.lo, a.lo), a.LoKnown()}, {Product(a.hi, a.hi), a.HiKnown()}));
-}
-
-Interval Reciprocal(const Interval& a) {
-  if (a.empty()) return a;
-  if (a.lo > 0 || a.hi < 0) return Bounds(1.0 / a.hi, a.HiKnown(), 1.0 / a.lo, a.LoKnown());
-  if (a.lo == 0 && a.hi > 0) return Bounds(1.0 / a.hi, a.HiKnown(), kInf, false);
-  if (a.hi == 0 && a.lo < 0) return Bounds(-kInf, false, 1.0 / a.lo, a.LoKnown());
-  return Interval::Everything();  // straddles 0, or exactly 0 (either infinity)
-}
-
-Interval Div(const Interval& a, const Interval& b) {
-  if (AnyEmpty({a, b})) return Interval::Empty();
-  return Mul(a, Reciprocal(b));
-}
-
-Interval AsFp16(const Interval& a) {
-  if (a.empty()) return a;
-  Interval r = a;
-  if (r.lo > 0 && r.lo < kFp16MinNormal) r.lo = 0;  // may flush to zero
-  if (r.hi < 0 && r.hi > -kFp16MinNormal) r.hi = 0;
-  if (r.hi > kFp16Max) r.hi = kInf;  // overflows to infinity
-  if (r.lo < -kFp16Max) r.lo = -kInf;
-  if (r.lo > kFp16Max) r.lo = kInf;
-  if (r.hi < -kFp16Max) r.hi = -kInf;
-  return r;
-}
 
 Interval ValueRange::Hull() const {
   Interval h = Interval::Empty();
   for (const Interval& c : components) h = tierlint::Hull(h, c);
   return h;
-}
-
-namespace {
-
-// Parses the `range(NAME, LO, HI)` annotations after `tierlint:` in one comment.
-void ParseAnnotations(const std::string& comment, UserRanges* out) {
-  const size_t marker = comment.find("tierlint:");
-  if (marker == std::string::npos) return;
-  size_t p = marker;
-  auto skip_space = [&] {
-    while (p < comment.size() && std::isspace(static_cast<unsigned char>(comment[p]))) ++p;
-  };
-  auto expect = [&](char c) {
-    skip_space();
-    if (p >= comment.size() || comment[p] != c) return false;
-    ++p;
-    return true;
-  };
-  auto token = [&](bool identifier) {
-    skip_space();
-    const size_t begin = p;
-    while (p < comment.size()) {
-      const char c = comment[p];
-      const bool ok =
-          identifier
-              ? (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || (c == '.' && p > begin))
-              : !(std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == '(' || c == ')');
-      if (!ok) break;
-      ++p;
-    }
-    return comment.substr(begin, p - begin);
-  };
-  while ((p = comment.find("range", p)) != std::string::npos) {
-    p += 5;
-    if (!expect('(')) continue;
-    const std::string name = token(true);
-    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0])) || !expect(',')) continue;
-    const std::string lo_text = token(false);
-    if (!expect(',')) continue;
-    const std::string hi_text = token(false);
-    if (!expect(')') || lo_text.empty() || hi_text.empty()) continue;
-    char* lo_end = nullptr;
-    char* hi_end = nullptr;
-    const double lo = std::strtod(lo_text.c_str(), &lo_end);
-    const double hi = std::strtod(hi_text.c_str(), &hi_end);
-    if (*lo_end != '\0' || *hi_end != '\0' || std::isnan(lo) || std::isnan(hi) || lo > hi) continue;
-    (*out)[name] = {lo, hi};
-  }
-}
-
-}  // namespace
-
-UserRanges ParseRangeComments(const std::string& source) {
-  // One linear pass over the comments (GLSL has no string literals).
-  UserRanges out;
-  for (size_t i = 0; i + 1 < source.size();) {
-    if (source[i] == '/' && source[i + 1] == '/') {
-      size_t end = source.find('\n', i);
-      if (end == std::string::npos) end = source.size();
-      ParseAnnotations(source.substr(i + 2, end - i - 2), &out);
-      i = end;
-    } else if (source[i] == '/' && source[i + 1] == '*') {
-      size_t end = source.find("*/", i + 2);
-      if (end == std::string::npos) end = source.size();
-      ParseAnnotations(source.substr(i + 2, end - i - 2), &out);
-      i = end + 2;
-    } else {
-      ++i;
-    }
-  }
-  return out;
 }
 
 ValueRanges::ValueRanges(const ir::Module& module, const ir::Function& function,
@@ -494,7 +171,8 @@ void ValueRanges::Finish(ValueRange* range, ir::Id type_id) const {
     return;
   }
   double sum = 0;
-  for (const Interval& c : range->components) sum = HiSum(sum, Product(c.MaxAbs(), c.MaxAbs()));
+  for (const Interval& c : range->components)
+    sum = UpperBoundSum(sum, BoundProduct(c.MaxAbs(), c.MaxAbs()));
   range->max_length = std::min(range->max_length, std::sqrt(sum));
   if (std::isfinite(range->max_length))
     for (Interval& c : range->components) {
@@ -763,12 +441,12 @@ ValueRange ValueRanges::Evaluate(const ir::Instruction& instruction) {
     case spv::OpFAdd:
     case spv::OpIAdd:
       map2(Add);
-      if (ops.size() >= 2) r.max_length = HiSum(op(0).max_length, op(1).max_length);
+      if (ops.size() >= 2) r.max_length = UpperBoundSum(op(0).max_length, op(1).max_length);
       break;
     case spv::OpFSub:
     case spv::OpISub:
       map2(Sub);
-      if (ops.size() >= 2) r.max_length = HiSum(op(0).max_length, op(1).max_length);
+      if (ops.size() >= 2) r.max_length = UpperBoundSum(op(0).max_length, op(1).max_length);
       break;
     case spv::OpFMul:
     case spv::OpIMul:
@@ -993,7 +671,7 @@ ValueRange ValueRanges::Evaluate(const ir::Instruction& instruction) {
     case spv::OpFwidthCoarse:
       // |dFdx| + |dFdy|: as in abs(), the 0 is as known as the input.
       for (size_t i = 0; i < n; ++i)
-        r.components[i] = Bounds(0.0, FullyKnown(C(op(0), i)), kInf, false);
+        r.components[i] = MakeInterval(0.0, BothBoundsKnown(C(op(0), i)), kInf, false);
       break;
     default:
       break;  // unknown
@@ -1196,10 +874,10 @@ ValueRange ValueRanges::EvaluateExt(const ir::Instruction& instruction) {
       for (size_t i = 0; i < m && i < kMaxComponents; ++i)
         sum = Add(sum, Square(distance ? Sub(C(a, i), C(b, i)) : C(a, i)));
       Interval length = Sqrt(sum);
-      const double bound = distance ? HiSum(a.max_length, b.max_length) : a.max_length;
+      const double bound = distance ? UpperBoundSum(a.max_length, b.max_length) : a.max_length;
       if (!length.empty() && std::isfinite(bound)) {
         // The 0 carries no knowledge: the length's own lower bound decides.
-        const Interval bounded = Intersect(length, Bounds(0.0, false, bound, true));
+        const Interval bounded = Intersect(length, MakeInterval(0.0, false, bound, true));
         if (!bounded.empty()) length = bounded;
       }
       r.components[0] = length;

@@ -10,14 +10,16 @@
 // produce. Mesa NIR's range analysis is a sign lattice; an FP16 check needs real
 // magnitudes, so this is an interval domain (Cousot & Cousot 1977, "Abstract
 // interpretation: a unified lattice model...", with widening at phis so loops
-// terminate).
+// terminate); the lattice and its arithmetic are in analyses/interval.h.
 //
 // What is known and what is not:
 // - constants are exact; image samples are in [0, 1] (UNORM) when
 //   `assume_unorm_textures` is on (the default; float / HDR textures are then
 //   under-approximated, switch it off for them); uniforms, varyings and memory
 //   loads are unknown (-inf, +inf) unless the user gives a range for the
-//   variable (by OpName, or the member name of a uniform block member).
+//   variable (by OpName, or the member name of a uniform block member), in
+//   the configuration or in a `tierlint: range(...)` comment
+//   (analyses/range_annotations.h).
 // - branch conditions do not narrow ranges (`if (x > 0.0) y = 1.0 / x;` still
 //   sees x's full range). A loop phi that keeps growing is widened to the next
 //   threshold of {0, +-1, +-65504, +-inf}: loop counters and accumulators end
@@ -39,7 +41,6 @@
 //   these ranges.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -48,60 +49,11 @@
 #include <utility>
 #include <vector>
 
+#include "analyses/interval.h"
+#include "analyses/range_annotations.h"
 #include "ir/module.h"
 
 namespace tierlint {
-
-constexpr double kFp16MinNormal = 6.103515625e-05;  // 2^-14
-constexpr double kFp16Max = 65504.0;
-
-// A closed interval [lo, hi] of reals extended with +-inf; lo > hi is empty
-// (a value not reached yet, e.g. a loop's back edge before the first pass).
-struct Interval {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  // Whether the bound is evidence (see the header comment); read through
-  // LoKnown() / HiKnown(), which count infinite bounds as unknown.
-  bool lo_known = true;
-  bool hi_known = true;
-
-  static Interval Everything() { return {}; }
-  static Interval Empty() {
-    return {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  }
-  static Interval Point(double v) { return {v, v}; }
-
-  bool empty() const { return lo > hi; }
-  bool unknown() const;  // (-inf, +inf): nothing is known
-  bool LoKnown() const { return lo_known && std::isfinite(lo); }
-  bool HiKnown() const { return hi_known && std::isfinite(hi); }
-  bool Contains(double v) const { return lo <= v && v <= hi; }
-  // Intersects the open interval (-epsilon, +epsilon).
-  bool Near(double center, double epsilon) const;
-  double MaxAbs() const;  // largest magnitude; 0 when empty
-  double MinAbs() const;  // smallest magnitude (0 when the interval contains 0)
-  // Equal bounds and equal knowledge of them (the fixed point needs both).
-  bool operator==(const Interval& other) const;
-  bool operator!=(const Interval& other) const { return !(*this == other); }
-};
-
-// Interval arithmetic, exposed for the hazard analysis and tests. Bounds follow
-// the extended-real conventions above; any empty operand gives an empty result.
-// A result bound is known when the operand bounds it is computed from are (a
-// tie between two candidates is known when either is; a product with a known
-// exact 0 factor is a known 0).
-Interval Hull(const Interval& a, const Interval& b);
-Interval Intersect(const Interval& a, const Interval& b);
-Interval Add(const Interval& a, const Interval& b);
-Interval Sub(const Interval& a, const Interval& b);
-Interval Negate(const Interval& a);
-Interval Mul(const Interval& a, const Interval& b);
-Interval Square(const Interval& a);      // x * x of one value: never negative
-Interval Reciprocal(const Interval& a);  // 1 / x; unbounded where x can be 0
-Interval Div(const Interval& a, const Interval& b);
-// The interval as FP16 would hold it (flush to zero below the smallest normal,
-// overflow to infinity beyond 65504).
-Interval AsFp16(const Interval& a);
 
 // The range of one SSA value.
 struct ValueRange {
@@ -115,19 +67,11 @@ struct ValueRange {
   Interval Hull() const;  // the union of the components (empty when none)
 };
 
-// User-supplied ranges: variable (or uniform block member) name -> [lo, hi].
-using UserRanges = std::map<std::string, std::pair<double, double>>;
-
 struct ValueRangesOptions {
   bool assume_unorm_textures = true;  // sampled / fetched image values in [0, 1]
   bool fp16 = false;                  // evaluate as FP16 (see the header comment)
   UserRanges user_ranges;
 };
-
-// Extracts `tierlint: range(NAME, LO, HI)` annotations from source comments
-// (`// tierlint: range(uRoughness, 0.03, 1.0)`; several range(...) may follow
-// one `tierlint:`). LO > HI and unparsable numbers are ignored.
-UserRanges ParseRangeComments(const std::string& source);
 
 class ValueRanges {
  public:
