@@ -1,7 +1,9 @@
 # Writes OUTPUT: a C++ file that includes HEADER and defines, for each file in
 # INPUTS (comma-separated paths relative to SOURCE_DIR), the const char array
 # named by the same position in SYMBOLS (comma-separated), holding the file's
-# bytes exactly. Run with cmake -P; the file is rewritten only when it changes.
+# bytes exactly. HEADER must declare each of them `extern const char NAME[];`
+# (without it a namespace-scope const array would be local to the generated
+# file). Run with cmake -P; the file is rewritten only when it changes.
 include(${CMAKE_CURRENT_LIST_DIR}/raw_string_literal.cmake)
 
 string(REPLACE "," ";" symbols "${SYMBOLS}")
