@@ -1,18 +1,15 @@
 // `tierlint calibrate`: reads reference statistics, analyzes the same shaders
 // in-process, compares tierlint's numbers with the reference's (Spearman rho,
 // median relative error, bias) on a training part and a held-out part, and
-// with `fit` proposes model numbers and writes them as a model file.
+// with `fit` proposes model numbers and writes them as a model file
+// (model_writer.h). The report is rendered by text_report.h and json_report.h.
 #pragma once
 
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "calibration/fit.h"
-#include "calibration/reference.h"
-#include "calibration/statistics.h"
-#include "calibration/targets.h"
-#include "reports/json_util.h"
+#include "calibration/calibration_report.h"
 
 namespace tierlint {
 
@@ -39,68 +36,10 @@ struct CalibrateOptions {
   std::function<void(size_t done, size_t total, const std::string& file)> progress;
 };
 
-// One shader on one model version (before or after the fit), in the units of
-// the reference; NaN where the reference has nothing to compare with.
-struct ModelNumbers {
-  double cycles = 0;                     // the compared cycle quantity
-  double alu = 0, tex = 0, varying = 0;  // the static pipes, same units
-  double registers = 0;                  // at most the register file
-  double registers_peak = 0;             // live-value peak, unclamped
-  double complex = 0;                    // scalar complex ops in the emitted code
-  double texture = 0;                    // fetches (malioc: texture-pipe cycles)
-  double occupancy = 0;                  // threads in flight / the most
-  bool spills = false;
-};
-
-struct ShaderResult {
-  std::string shader;  // as the reference writes it
-  std::string path;    // resolved
-  std::string set, variant, target;
-  Stage stage = Stage::kFragment;
-  int line = 0;  // of the reference row
-  bool held_out = false;
-  std::string error;  // why tierlint could not analyze it ("" = analyzed)
-  double ref_cycles = 0, ref_registers = 0, ref_complex = 0, ref_texture = 0, ref_occupancy = 0,
-         ref_spills = 0;  // NaN = not printed
-  // Shape of the shader, for explaining errors: the emitted code's op counts.
-  PathCounts counts;
-  double simple_ops = 0, fp16_share = 0, dependent_fetches = 0, cube_fetches = 0;
-  ModelNumbers before, after;
-};
-
-struct QuantitySummary {
-  Agreement cycles, registers, complex, texture, occupancy;
-  size_t spill_pairs = 0, spill_agree = 0, spill_model_only = 0, spill_reference_only = 0;
-};
-
-// One target and stage: the unit the figures are given for.
-struct GroupReport {
-  std::string target;
-  Stage stage = Stage::kFragment;
-  std::string why;  // why this target calibrates the model
-  ReferenceProfile profile;
-  size_t train = 0, held_out = 0, failed = 0;
-  QuantitySummary before_train, before_held_out, after_train, after_held_out;
-};
-
-struct CalibrationReport {
-  std::string reference_file;
-  ReferenceFormat format = ReferenceFormat::kShaderDbCsv;
-  std::string gpu_id, gpu_name, holdout, label;
-  size_t skipped_rows = 0;  // status not ok
-  std::vector<GroupReport> groups;
-  std::vector<ShaderResult> shaders;
-  bool fitted = false;
-  std::vector<std::pair<Stage, StageFit>> fits;
-  std::string model_document;  // the fitted model file (fitted only)
-  std::vector<std::string> notes;
-};
-
+// Reads the reference, analyzes its shaders, compares and (with `fit`) fits;
+// an error for bad options or input (unknown model or target, malformed
+// reference, no comparable rows). Render the report with CalibrationText or
+// CalibrationJson; write report.model_document to keep the fitted model.
 Result<CalibrationReport> Calibrate(const CalibrateOptions& options);
-
-// The worst `worst` shaders per group, by relative cycle error of the final
-// model (after the fit when there is one).
-Json CalibrationJson(const CalibrationReport& report, size_t worst = 5);
-std::string CalibrationText(const CalibrationReport& report, size_t worst = 5);
 
 }  // namespace tierlint

@@ -16,7 +16,9 @@
 #include <mutex>
 #include <thread>
 
+#include "calibration/json_report.h"
 #include "calibration/runner.h"
+#include "calibration/text_report.h"
 #include "driver/cache.h"
 #include "driver/interrupt.h"
 #include "driver/run.h"

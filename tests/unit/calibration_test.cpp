@@ -4,9 +4,11 @@
 #include <cmath>
 
 #include "calibration/fit.h"
+#include "calibration/json_report.h"
 #include "calibration/reference.h"
 #include "calibration/runner.h"
 #include "calibration/statistics.h"
+#include "calibration/text_report.h"
 #include "test_util.h"
 
 namespace tierlint {
