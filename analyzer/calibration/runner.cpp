@@ -190,14 +190,14 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
     }
 
   // Targets: as asked, else the model's defaults, else (malioc) the core named like the model.
-  std::vector<DefaultTarget> targets;
+  std::vector<CalibrationTarget> targets;
   for (const std::string& t : options.targets) targets.push_back({t, "chosen with --target"});
   if (targets.empty() && reference->format == ReferenceFormat::kMaliocJson) {
     for (const std::string& t : reference->targets)
       if (Lower(t) == model->id || (reference->targets.size() == 1))
         targets.push_back({t, "the report's core"});
   } else if (targets.empty()) {
-    targets = DefaultTargetsFor(model->id);
+    targets = model->calibration_targets;
   }
   if (targets.empty()) {
     std::string known;
@@ -206,7 +206,7 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
                  "'; pass --target (the reference has: " + known + ")"};
   }
   std::vector<ReferenceRow> rows;
-  for (const DefaultTarget& t : targets) {
+  for (const CalibrationTarget& t : targets) {
     bool found = false;
     for (const ReferenceRow& row : reference->rows)
       if (Lower(row.target) == Lower(t.target)) {
@@ -245,7 +245,7 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
 
   // Groups: one per target and stage, in the order targets were given.
   std::map<std::string, ReferenceProfile> profiles;
-  for (const DefaultTarget& t : targets) {
+  for (const CalibrationTarget& t : targets) {
     auto profile = ProfileForTarget(t.target, reference->format, options.proxy);
     if (!profile) return Error{profile.error()};
     if (options.relaxed == "fp32") {

@@ -103,24 +103,4 @@ Result<ReferenceProfile> ProfileForTarget(const std::string& target, ReferenceFo
   return p;
 }
 
-std::vector<DefaultTarget> DefaultTargetsFor(const std::string& gpu_id) {
-  if (gpu_id == "mali-400-mp")
-    return {{"lima-pp", "Mali-400 fragment processor (PP)"},
-            {"lima-gp", "Mali-400 vertex processor (GP)"}};
-  if (gpu_id == "mali-t760") return {{"midgard-t760", "Mali-T760, fragment and vertex"}};
-  if (gpu_id == "mali-t604" || gpu_id == "mali-t628")
-    return {{"midgard-t760",
-             "same Midgard ISA and compiler as the T760: per-thread counts carry over, core "
-             "counts and clocks do not"}};
-  if (gpu_id == "adreno-3x0")
-    return {{"ir3-a330",
-             "Adreno 330, the part the model describes (ir3-a320 rows are identical here)"}};
-  if (gpu_id == "adreno-305")
-    return {{"ir3-a320",
-             "same a3xx ISA and compiler as the Adreno 320: per-thread counts carry over, ALU "
-             "and TMU counts do not"}};
-  if (gpu_id == "adreno-4x0") return {{"ir3-a420", "Adreno 420"}};
-  return {};
-}
-
 }  // namespace tierlint

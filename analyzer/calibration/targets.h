@@ -1,6 +1,7 @@
 // Which reference statistic stands for which tierlint quantity, per compiler
-// family, and which reference targets calibrate which GPU model. This is about
-// what compilers print, not about GPUs: the GPU numbers stay in gpu_models/.
+// family (lima, midgard, ir3, malioc). This is about what compilers print, not
+// about GPUs: which targets calibrate which GPU model is data in the model file
+// ("calibration.reference_targets", GpuModel::calibration_targets).
 #pragma once
 
 #include <string>
@@ -61,13 +62,5 @@ struct ReferenceProfile {
 // `cycles_override` (--proxy) replaces the cycle proxy column.
 Result<ReferenceProfile> ProfileForTarget(const std::string& target, ReferenceFormat format,
                                           const std::string& cycles_override = "");
-
-// The reference targets that calibrate a GPU model by default, with the reason
-// ({} when none fits). For a malioc report the core named like the model is used.
-struct DefaultTarget {
-  std::string target;
-  std::string why;
-};
-std::vector<DefaultTarget> DefaultTargetsFor(const std::string& gpu_id);
 
 }  // namespace tierlint

@@ -362,6 +362,10 @@ Result<GpuModel> ParseModel(const std::string& text, const std::string& file, Sc
     model.vertex = ReadStage(j.at("stages").at("vertex"));
     if (j.at("stages").contains("compute")) model.compute = ReadStage(j.at("stages").at("compute"));
     if (j.contains("notes")) model.notes = j.at("notes").get<std::vector<std::string>>();
+    if (j.contains("calibration"))
+      for (const json& target : j.at("calibration").at("reference_targets"))
+        model.calibration_targets.push_back(
+            {target.at("target").get<std::string>(), target.at("why").get<std::string>()});
   } catch (const std::exception& e) {
     return Error{file + ": error: " + e.what()};
   }

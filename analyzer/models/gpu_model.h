@@ -75,6 +75,14 @@ struct StageModel {
   } registers;
 };
 
+// A compiler target whose statistics `tierlint calibrate` compares this model
+// with when no --target is given ("calibration.reference_targets" in the file).
+// Only calibrate reads it: no analysis or report depends on it.
+struct CalibrationTarget {
+  std::string target;  // as the reference names it: "lima-pp", "midgard-t760", "ir3-a330"
+  std::string why;     // why that target stands for this GPU
+};
+
 struct GpuModel {
   std::string id, name, vendor, architecture, performance_band;
   Tier tier = Tier::kHigh;
@@ -88,7 +96,8 @@ struct GpuModel {
   StageModel fragment, vertex;
   std::optional<StageModel> compute;
   std::vector<std::string> notes;
-  std::string file;  // where it was loaded from
+  std::vector<CalibrationTarget> calibration_targets;  // in the file's order; often none
+  std::string file;                                    // where it was loaded from
 
   const StageModel& stage(Stage stage) const;
   bool HasExtension(const std::string& name) const;

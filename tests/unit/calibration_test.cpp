@@ -373,5 +373,37 @@ TEST(CalibrationRun, UnknownTargetIsAnError) {
       << report.error();
 }
 
+// Which targets calibrate a model is data in its file; every target a bundled
+// model names must be one a statistics profile exists for, or `calibrate
+// --gpu ID` without --target would fail on it.
+TEST(CalibrationTargets, EveryModelsReferenceTargetHasAProfile) {
+  auto models = LoadModels();
+  ASSERT_TRUE(models) << models.error();
+  size_t calibrated = 0;
+  for (const GpuModel& model : models->models) {
+    calibrated += !model.calibration_targets.empty();
+    for (const CalibrationTarget& t : model.calibration_targets) {
+      EXPECT_FALSE(t.why.empty()) << model.id << ": " << t.target;
+      auto profile = ProfileForTarget(t.target, ReferenceFormat::kShaderDbCsv);
+      EXPECT_TRUE(profile) << model.file << ": " << profile.error();
+    }
+  }
+  EXPECT_GT(calibrated, 0u);
+}
+
+TEST(CalibrationTargets, ReadInTheFilesOrder) {
+  auto models = LoadModels();
+  ASSERT_TRUE(models) << models.error();
+  const GpuModel* mali = models->Find("mali-400-mp");
+  ASSERT_NE(mali, nullptr);
+  ASSERT_EQ(mali->calibration_targets.size(), 2u);
+  EXPECT_EQ(mali->calibration_targets[0].target, "lima-pp");
+  EXPECT_EQ(mali->calibration_targets[0].why, "Mali-400 fragment processor (PP)");
+  EXPECT_EQ(mali->calibration_targets[1].target, "lima-gp");
+  const GpuModel* tegra = models->Find("tegra-k1");
+  ASSERT_NE(tegra, nullptr);
+  EXPECT_TRUE(tegra->calibration_targets.empty());
+}
+
 }  // namespace
 }  // namespace tierlint
