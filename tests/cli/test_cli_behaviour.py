@@ -274,9 +274,12 @@ check(outputs[0] == outputs[1], "analyze JSON is byte-identical across runs")
 outputs = [run("lint", "shaders", "--format", "sarif", "--fail-on", "never")[1] for _ in range(2)]
 check(outputs[0] == outputs[1], "SARIF is byte-identical across runs")
 
-# models lists every family of the seed's tables.
+# models lists every bundled model file, and so every family of the seed's tables.
 rc, models, _ = run_json("models", "--format", "json")
 ids = {m["id"] for m in models}
+bundled = {f[:-len(".json")] for f in os.listdir(os.path.join(SOURCE, "gpu_models"))
+           if f.endswith(".json") and f != "tiers.json"}
+check(ids == bundled, f"models lists the files of gpu_models/: {sorted(ids ^ bundled)} differ")
 for wanted in ["sgx-535", "sgx-54x", "sgx-554", "g6x30", "g6x50", "tegra-2", "tegra-3", "tegra-4",
                "tegra-k1", "tegra-x1", "adreno-2xx", "adreno-305", "adreno-3x0", "adreno-4x0",
                "mali-400-mp", "mali-t604", "mali-t628", "mali-t760"]:
@@ -290,7 +293,7 @@ check(all(m["tier"] == "low" for m in report["models"]) and report["models"], "-
 out = os.path.join(tmp, "out")
 rc, _, err = run("report", "shaders/brdf", "--out", out, "-q")
 check(rc == 0, f"report exits 0 (got {rc})")
-check(f"wrote 18 model reports and index.json to {out}/" in err, f"report says where: {err!r}")
+check(f"wrote {len(bundled)} model reports and index.json to {out}/" in err, f"report says where: {err!r}")
 files = set(os.listdir(out))
 check("index.json" in files, "report writes index.json")
 check(all(f"{m}.json" in files for m in ids), "report writes a file per model")

@@ -178,7 +178,9 @@ std::string Shader(const std::string& precision, const std::string& body) {
 }
 
 TEST_F(ModelProperties, EveryModelLoadsWithSources) {
-  EXPECT_GE(models_->models.size(), 18u);
+  std::vector<std::string> loaded;
+  for (const GpuModel& m : models_->models) loaded.push_back(m.id);
+  EXPECT_EQ(loaded, testing::BundledModelIds());
   for (const GpuModel& m : models_->models) {
     EXPECT_FALSE(m.cores.source.empty()) << m.id;
     EXPECT_GT(m.fragment.alu.simple_per_cycle.value, 0) << m.id;
@@ -278,7 +280,7 @@ TEST(ModelLoading, BundledModelsPassTheSchema) {
     EXPECT_TRUE(model.ok()) << model.error();
     ++checked;
   }
-  EXPECT_EQ(checked, 18u);
+  EXPECT_EQ(checked, testing::BundledModelIds().size());
 }
 
 TEST(ModelLoading, BrokenModelsGiveErrorsNamingFileAndKey) {

@@ -82,7 +82,7 @@ TEST_F(HtmlReportTest, HasEveryShaderModelAndFinding) {
       EXPECT_TRUE(file["source"].is_array()) << file["path"];
 
   ASSERT_EQ(data()["models"].size(), report()["models"].size());
-  EXPECT_EQ(data()["models"].size(), 18u);
+  EXPECT_EQ(data()["models"].size(), testing::BundledModelIds().size());
   for (size_t m = 0; m < report()["models"].size(); ++m) {
     const std::string id = report()["models"][m]["id"].get<std::string>();
     EXPECT_EQ(data()["models"][m]["id"], id);
@@ -142,7 +142,7 @@ TEST_F(HtmlReportTest, HeatMapLinesAddUpToTheTotals) {
       ++checked;
     }
   }
-  EXPECT_GE(checked, 24u * 18u);
+  EXPECT_GE(checked, 24u * testing::BundledModelIds().size());
 }
 
 TEST_F(HtmlReportTest, HotterLinesHaveMoreOps) {

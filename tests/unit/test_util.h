@@ -1,7 +1,10 @@
 // Helpers for analysis unit tests: tiny shaders in, analyses out.
 #pragma once
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -31,5 +34,16 @@ inline double ComplexCount(const PathCounts& c, ComplexOp op) {
 
 inline std::string SourceDir() { return TIERLINT_SOURCE_DIR; }
 inline std::string SharedDir() { return TIERLINT_SHARED_DIR; }
+
+// The ids of the bundled models, from the files in gpu_models/ (sorted), so a
+// test that covers every model needs no edit when a model file is added.
+inline std::vector<std::string> BundledModelIds() {
+  std::vector<std::string> ids;
+  for (const auto& entry : std::filesystem::directory_iterator(SourceDir() + "/gpu_models"))
+    if (entry.path().extension() == ".json" && entry.path().filename() != "tiers.json")
+      ids.push_back(entry.path().stem().string());
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
 
 }  // namespace tierlint::testing
