@@ -3,6 +3,10 @@ of the bundled shaders/ and of ../shared/corpus/, byte for byte, against
 tests/golden/*.expected.* files reviewed in the diff. A change in any number,
 finding, message or format shows up here.
 
+Each rule fixture (tests/rules/<rule-id>.frag) has its lint output beside it,
+tests/rules/<rule-id>.frag.expected.txt, so a change to one rule shows in its
+own file.
+
 Regenerate after an intended change, then review the diff:
   TIERLINT_UPDATE_GOLDEN=1 python3 tests/cli/test_golden.py build/analyzer/tierlint .
 
@@ -111,6 +115,28 @@ def check_bundled():
               f"{first_difference(expected, data) if expected != data else ''}")
 
 
+def check_rule_fixtures():
+    """Each rule fixture's findings in text, beside it, with the built-in defaults."""
+    fixtures = os.path.join(SOURCE, "tests", "rules")
+    config = os.path.join(temp_dir(), "defaults.json")
+    with open(config, "w") as f:
+        f.write("{}\n")
+    for name in sorted(os.listdir(fixtures)):
+        if not name.endswith((".frag", ".vert")):
+            continue
+        args = ["lint", f"tests/rules/{name}", "--config", config, "--fail-on", "never",
+                "--color", "never", *COMMON]
+        rc, data = output_of(args, SOURCE)
+        check(rc == 0, f"tierlint {' '.join(args)}: exit {rc}")
+        path = os.path.join(fixtures, name + ".expected.txt")
+        if UPDATE:
+            write(path, data)
+            continue
+        expected = read(path) if os.path.exists(path) else b""
+        check(expected == data, f"tests/rules/{name}.expected.txt differs: " +
+              (first_difference(expected, data) if expected != data else ""))
+
+
 def check_report_folder():
     """`report --out DIR`: index.json and one file per model, in one golden file."""
     out_dir = os.path.join(temp_dir(), "report")
@@ -177,6 +203,7 @@ def check_corpus():
 
 
 check_bundled()
+check_rule_fixtures()
 check_report_folder()
 check_html()
 check_corpus()
