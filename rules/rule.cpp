@@ -5,6 +5,7 @@
 #include <regex>
 #include <sstream>
 
+#include "core/file_io.h"
 #include "frontend/shader_source.h"
 
 namespace tierlint {
@@ -45,15 +46,7 @@ std::string LineOf(const std::string& text, int line) {
 
 std::string RuleContext::FileText(const std::string& file) const {
   if (file.empty() || file == input_.file) return input_.source;
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string RuleContext::SourceLineText(const std::string& file, int line) const {
-  if (line <= 0) return {};
-  return LineOf(FileText(file), line);
+  return ReadFile(file).value_or("");
 }
 
 std::string RuleContext::CodeLineText(const std::string& file, int line) const {

@@ -73,7 +73,6 @@ class RuleContext {
   // FindCallColumn: `pow` is pow(...), not `vec3 power`, never in a comment),
   // else the line's first code.
   SourceLocation Locate(const ir::SourceLine& line, const std::string& token = "") const;
-  std::string SourceLineText(const std::string& file, int line) const;
   // The line with its comments blanked (BlankComments; columns unchanged).
   std::string CodeLineText(const std::string& file, int line) const;
   // Where whole-shader findings go: `void main(` in the input file itself

@@ -81,16 +81,8 @@ void ShaderAnalysis::set_user_ranges(std::map<std::string, std::pair<double, dou
   fp16_hazards_.reset();
 }
 
-void ShaderAnalysis::set_assume_unorm_textures(bool assume) {
-  assume_unorm_textures_ = assume;
-  value_ranges_.reset();
-  value_ranges_fp16_.reset();
-  fp16_hazards_.reset();
-}
-
 ValueRangesOptions ShaderAnalysis::RangeOptions(bool fp16) const {
   ValueRangesOptions options;
-  options.assume_unorm_textures = assume_unorm_textures_;
   options.fp16 = fp16;
   options.user_ranges = ParseRangeComments(source_text_);
   for (const auto& [name, range] : user_ranges_) options.user_ranges[name] = range;

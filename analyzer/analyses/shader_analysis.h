@@ -53,7 +53,6 @@ class ShaderAnalysis {
   // name -> [lo, hi]) wins over a comment for the same name.
   void set_source_text(std::string text, std::string file = "");
   void set_user_ranges(std::map<std::string, std::pair<double, double>> ranges);
-  void set_assume_unorm_textures(bool assume);  // sampled values in [0, 1]; default true
 
   // Value ranges with exact (FP32) arithmetic, and as FP16 evaluates them
   // (subnormals may flush to 0, beyond 65504 is infinite); the FP16 hazards
@@ -79,7 +78,6 @@ class ShaderAnalysis {
   std::string source_text_;
   std::string source_file_;
   UserRanges user_ranges_;
-  bool assume_unorm_textures_ = true;
   std::unique_ptr<ValueRanges> value_ranges_;
   std::unique_ptr<ValueRanges> value_ranges_fp16_;
   std::unique_ptr<Fp16Hazards> fp16_hazards_;

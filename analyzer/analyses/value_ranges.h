@@ -13,9 +13,10 @@
 // terminate); the lattice and its arithmetic are in analyses/interval.h.
 //
 // What is known and what is not:
-// - constants are exact; image samples are in [0, 1] (UNORM) when
-//   `assume_unorm_textures` is on (the default; float / HDR textures are then
-//   under-approximated, switch it off for them); uniforms, varyings and memory
+// - constants are exact; image samples are in [0, 1] (UNORM) unless
+//   ValueRangesOptions::assume_unorm_textures is off (float / HDR textures are
+//   under-approximated by the default; the run always uses it, so no FP16
+//   finding rests on a texture value being larger); uniforms, varyings and memory
 //   loads are unknown (-inf, +inf) unless the user gives a range for the
 //   variable (by OpName, or the member name of a uniform block member), in
 //   the configuration or in a `tierlint: range(...)` comment

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/format.h"
 #include "core/json.h"
 
 namespace tierlint {
@@ -17,13 +18,8 @@ std::string FormatPercent(double fraction) {
   return s.str();
 }
 
-std::string FormatFixed(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
+std::string FormatFixedOrNa(double v, int digits) {
+  return std::isfinite(v) ? FormatFixed(v, digits) : "n/a";
 }
 
 std::string FormatShort(double v) {

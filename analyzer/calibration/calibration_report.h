@@ -84,7 +84,7 @@ std::vector<std::string> ShaderHints(const ShaderResult& shader);
 
 // Numbers as the calibration output prints them; "n/a" when not finite.
 std::string FormatPercent(double fraction);         // 0.123 -> "12%", 0.05 -> "5.0%"
-std::string FormatFixed(double value, int digits);  // fixed-point, `digits` decimals
+std::string FormatFixedOrNa(double value, int digits);  // fixed-point, `digits` decimals
 std::string FormatShort(double value);              // the shortest form, as in JSON
 
 }  // namespace tierlint

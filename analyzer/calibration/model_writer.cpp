@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file_io.h"
 #include "models/embedded.h"
 #include "core/json.h"
 
@@ -23,11 +24,9 @@ Result<std::string> ModelText(const GpuModel& model) {
     for (size_t i = 0; i < kEmbeddedModelFileCount; ++i)
       if (name == kEmbeddedModelFiles[i].name) return std::string(kEmbeddedModelFiles[i].text);
   }
-  std::ifstream in(model.file, std::ios::binary);
-  if (!in) return Error{model.file + ": error: cannot read the model file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  const std::optional<std::string> text = ReadFile(model.file);
+  if (!text) return Error{model.file + ": error: cannot read the model file"};
+  return *text;
 }
 
 // A reference's name in a source string: its last three path components.
@@ -48,11 +47,11 @@ std::string FitSource(const CalibrationReport& report, const GroupReport& group,
   std::ostringstream s;
   s << "calibrated against " << report.label << " on " << ShortReferenceName(report.reference_file)
     << " (" << group.target << ", " << StageName(group.stage) << ", "
-    << (registers ? "registers" : "cycles") << "), rho=" << FormatFixed(ta.spearman, 2)
+    << (registers ? "registers" : "cycles") << "), rho=" << FormatFixedOrNa(ta.spearman, 2)
     << ", median rel. error " << FormatPercent(ta.median_rel_error) << " on " << ta.count
-    << " training shaders; held out: rho=" << FormatFixed(ha.spearman, 2) << ", "
+    << " training shaders; held out: rho=" << FormatFixedOrNa(ha.spearman, 2) << ", "
     << FormatPercent(ha.median_rel_error) << " on " << ha.count
-    << " (before: rho=" << FormatFixed(tb.spearman, 2) << ", " << FormatPercent(tb.median_rel_error)
+    << " (before: rho=" << FormatFixedOrNa(tb.spearman, 2) << ", " << FormatPercent(tb.median_rel_error)
     << ")";
   return s.str();
 }
@@ -85,9 +84,9 @@ std::string FitNote(const CalibrationReport& report, const GroupReport& group, c
     s << " (" << fit.cycle_samples_spilled << " more that the compiler spilled left out)";
   s << "; " << v.exercising << " of them move by 2% or more with it; held out: " << report.holdout
     << "; objective "
-    << FormatFixed(registers ? fit.registers_objective_before : fit.cycles_objective_before, 3)
+    << FormatFixedOrNa(registers ? fit.registers_objective_before : fit.cycles_objective_before, 3)
     << " -> "
-    << FormatFixed(registers ? fit.registers_objective_after : fit.cycles_objective_after, 3);
+    << FormatFixedOrNa(registers ? fit.registers_objective_after : fit.cycles_objective_after, 3);
   if (!v.tied.empty()) {
     s << "; also sets";
     for (const std::string& t : v.tied) s << " " << t;

@@ -13,6 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_io.h"
+#include "core/json.h"
+
 namespace tierlint {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -30,11 +33,9 @@ Error ErrorAt(const std::string& file, int line, const std::string& message) {
 Result<std::string> ReadText(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return Error{path + ": error: no such file"};
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in && !in.eof()) return Error{path + ": error: cannot read the file"};
-  return bytes.str();
+  const std::optional<std::string> bytes = ReadFile(path);
+  if (!bytes) return Error{path + ": error: cannot read the file"};
+  return *bytes;
 }
 
 std::string BaseDir(const std::string& path) {
@@ -245,18 +246,12 @@ class JsonLineFinder {
   int found_ = 0;
 };
 
-Result<json> ParseJsonText(const std::string& text, const std::string& file) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    int line = 1;
-    for (size_t i = 0; i < e.byte && i < text.size(); ++i)
-      if (text[i] == '\n') ++line;
-    std::string what = e.what();
-    auto pos = what.find("parse error");
-    return ErrorAt(file, line,
-                   "malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
-  }
+Result<json> ParseReferenceJson(const std::string& text, const std::string& file) {
+  json document;
+  JsonSyntaxError syntax;
+  if (!ParseJsonText(text, &document, &syntax))
+    return ErrorAt(file, syntax.line, "malformed JSON: " + syntax.message);
+  return document;
 }
 
 std::optional<Stage> MaliocStage(const std::string& type) {
@@ -356,7 +351,7 @@ Result<ReferenceData> ReadShaderDbCsv(const std::string& path) {
 
 Result<ReferenceData> ParseMaliocJson(const std::string& text, const std::string& file,
                                       const std::string& base_dir) {
-  auto parsed = ParseJsonText(text, file);
+  auto parsed = ParseReferenceJson(text, file);
   if (!parsed) return Error{parsed.error()};
   const json& doc = *parsed;
   auto fail = [&](const std::string& pointer, const std::string& message) -> Error {

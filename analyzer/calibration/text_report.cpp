@@ -15,10 +15,10 @@ std::string CalibrationText(const CalibrationReport& report, size_t worst) {
     char buffer[256];
     std::snprintf(
         buffer, sizeof buffer, "  %-18s %4zu %7s %8s %7s    %4zu %7s %8s %7s\n", name.c_str(),
-        train.count, FormatFixed(train.spearman, 3).c_str(),
-        FormatPercent(train.median_rel_error).c_str(), FormatFixed(train.median_ratio, 2).c_str(),
-        held.count, FormatFixed(held.spearman, 3).c_str(),
-        FormatPercent(held.median_rel_error).c_str(), FormatFixed(held.median_ratio, 2).c_str());
+        train.count, FormatFixedOrNa(train.spearman, 3).c_str(),
+        FormatPercent(train.median_rel_error).c_str(), FormatFixedOrNa(train.median_ratio, 2).c_str(),
+        held.count, FormatFixedOrNa(held.spearman, 3).c_str(),
+        FormatPercent(held.median_rel_error).c_str(), FormatFixedOrNa(held.median_ratio, 2).c_str());
     out << buffer;
   };
   for (const GroupReport& g : report.groups) {
@@ -80,9 +80,9 @@ std::string CalibrationText(const CalibrationReport& report, size_t worst) {
     for (const ShaderResult* s : WorstShaders(report, g, worst)) {
       const ModelNumbers& n = report.fitted ? s->after : s->before;
       out << "    " << s->shader << (s->held_out ? " (held out)" : "") << ": reference "
-          << FormatShort(s->ref_cycles) << ", tierlint " << FormatFixed(n.cycles, 1) << " ("
+          << FormatShort(s->ref_cycles) << ", tierlint " << FormatFixedOrNa(n.cycles, 1) << " ("
           << FormatPercent(RelativeError(n.cycles, s->ref_cycles)) << " off; alu "
-          << FormatFixed(n.alu, 1) << ", tex " << FormatFixed(n.tex, 1) << ")";
+          << FormatFixedOrNa(n.alu, 1) << ", tex " << FormatFixedOrNa(n.tex, 1) << ")";
       const std::vector<std::string> hints = ShaderHints(*s);
       for (size_t i = 0; i < hints.size(); ++i) out << (i ? "; " : " - ") << hints[i];
       out << "\n";
@@ -90,12 +90,12 @@ std::string CalibrationText(const CalibrationReport& report, size_t worst) {
   }
   for (const auto& [stage, fit] : report.fits) {
     out << "\nfit, " << StageName(stage) << " stage: mean |ln(model/reference)| of cycles "
-        << FormatFixed(fit.cycles_objective_before, 3) << " -> "
-        << FormatFixed(fit.cycles_objective_after, 3) << " on " << fit.cycle_samples
+        << FormatFixedOrNa(fit.cycles_objective_before, 3) << " -> "
+        << FormatFixedOrNa(fit.cycles_objective_after, 3) << " on " << fit.cycle_samples
         << " training shaders";
     if (fit.register_samples)
-      out << ", of registers " << FormatFixed(fit.registers_objective_before, 3) << " -> "
-          << FormatFixed(fit.registers_objective_after, 3);
+      out << ", of registers " << FormatFixedOrNa(fit.registers_objective_before, 3) << " -> "
+          << FormatFixedOrNa(fit.registers_objective_after, 3);
     out << "\n";
     if (fit.changed.empty()) out << "  nothing changed\n";
     for (const FittedValue& v : fit.derived)

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/file_io.h"
 #include "core/hash.h"
 
 namespace tierlint {
@@ -38,13 +39,13 @@ std::string ResultCache::PathFor(const std::string& key) const {
 
 std::optional<Json> ResultCache::Load(const std::string& key) const {
   if (!enabled() || key.size() < 2) return std::nullopt;
-  std::ifstream in(PathFor(key), std::ios::binary);
-  if (!in) return std::nullopt;
-  std::string header;
-  if (!std::getline(in, header) || header.rfind(kMagic, 0) != 0) return std::nullopt;
-  std::ostringstream body;
-  body << in.rdbuf();
-  const std::string payload = body.str();
+  const std::optional<std::string> entry = ReadFile(PathFor(key));
+  if (!entry || entry->empty()) return std::nullopt;
+  // A header line (the magic and the payload's hash), then the payload.
+  const size_t header_end = std::min(entry->find('\n'), entry->size());
+  const std::string header = entry->substr(0, header_end);
+  if (header.rfind(kMagic, 0) != 0) return std::nullopt;
+  const std::string payload = entry->substr(std::min(header_end + 1, entry->size()));
   if (header.substr(std::string(kMagic).size()) != HashHex(payload)) return std::nullopt;
   try {
     return Json::from_msgpack(payload);

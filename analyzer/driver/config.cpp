@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/file_io.h"
 #include "core/paths.h"
 #include "rules/rule.h"
 
@@ -210,11 +211,9 @@ Result<LintConfig> ParseConfig(const std::string& text, const std::string& path)
 }
 
 Result<LintConfig> LoadConfig(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": error: cannot read the config file"};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ParseConfig(ss.str(), path);
+  const std::optional<std::string> text = ReadFile(path);
+  if (!text) return Error{path + ": error: cannot read the config file"};
+  return ParseConfig(*text, path);
 }
 
 std::optional<std::string> FindConfigFor(const std::string& input_path) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file_io.h"
 #include "core/paths.h"
 
 namespace tierlint {
@@ -121,14 +122,12 @@ bool LoadInput(const std::string& path, const InputOptions& options, LoadedFile*
                                       "-byte input limit (--max-file-size)"});
     return false;
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in && !in.eof()) {
+  const std::optional<std::string> bytes = ReadFile(path);
+  if (!bytes) {
     failed.diagnostics.push_back({Severity::kError, {path}, "cannot read the file"});
     return false;
   }
-  const std::string source = bytes.str();
+  const std::string& source = *bytes;
   // The file name's stage wins: --stage is for names that do not say (.glsl,
   // .hlsl), so `--stage frag` over a folder never compiles a .vert as a fragment shader.
   std::optional<Stage> stage = StageFromPath(path) ? StageFromPath(path) : options.stage;

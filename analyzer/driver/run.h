@@ -14,6 +14,7 @@
 #include "core/json.h"
 #include "driver/config.h"
 #include "driver/inputs.h"
+#include "driver/model_selection.h"
 #include "models/gpu_model.h"
 
 namespace tierlint {

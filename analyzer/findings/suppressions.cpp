@@ -1,8 +1,11 @@
 #include "findings/suppressions.h"
 
 #include <algorithm>
-#include <regex>
-#include <sstream>
+#include <cctype>
+#include <cstring>
+#include <optional>
+
+#include "frontend/source_directives.h"
 
 namespace tierlint {
 namespace {
@@ -41,6 +44,52 @@ size_t EditDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// The suppression keywords, in the order they are tried: "disable" is a prefix
+// of the others.
+struct SuppressionKeyword {
+  const char* word;
+  Suppression::Scope scope;
+};
+constexpr SuppressionKeyword kSuppressionKeywords[] = {
+    {"disable-next-line", Suppression::Scope::kNextLine},
+    {"disable-line", Suppression::Scope::kLine},
+    {"disable", Suppression::Scope::kFile}};
+
+bool IsWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool IsLineBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; }
+
+// The suppression a directive writes, if any: right after a comment opener
+// (`// tierlint: disable-line a`, `/* tierlint: disable */`), a keyword that
+// ends at a word boundary, then the rule list to the `*/` or the end of the
+// directive's line. A '\r' in the list makes it none: suppressions have never
+// matched on CRLF lines, and this refactor keeps what they match.
+std::optional<Suppression> SuppressionFrom(const SourceDirective& directive,
+                                           const std::string& file) {
+  if (directive.opener_column == 0) return std::nullopt;
+  const std::string line = directive.text.substr(0, directive.text.find('\n'));
+  size_t start = 0;
+  while (start < line.size() && IsLineBlank(line[start])) ++start;
+  for (const SuppressionKeyword& keyword : kSuppressionKeywords) {
+    const size_t length = std::strlen(keyword.word);
+    if (line.compare(start, length, keyword.word) != 0) continue;
+    const size_t list_start = start + length;
+    if (list_start < line.size() && IsWordChar(line[list_start])) continue;
+    const std::string list = line.substr(list_start, line.find("*/", list_start) - list_start);
+    if (list.find('\r') != std::string::npos) return std::nullopt;
+    Suppression s;
+    s.file = file;
+    s.line = directive.line;
+    s.column = directive.opener_column;
+    s.scope = keyword.scope;
+    for (const auto& [name, offset] : SplitRules(list)) {
+      s.rules.push_back(name);
+      s.rule_columns.push_back(directive.text_column + static_cast<int>(list_start + offset));
+    }
+    return s;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string NearestRuleId(const std::string& name) {
@@ -72,28 +121,10 @@ bool Suppression::Covers(const Finding& f) const {
 }
 
 std::vector<Suppression> ParseSuppressions(const std::string& source, const std::string& file) {
-  // `// tierlint: ...` to the end of the line, or `/* tierlint: ... */` (a block
-  // comment in front of code on the same line, or in a macro body).
-  static const std::regex kComment(
-      R"((?://|/\*)\s*tierlint:\s*(disable-next-line|disable-line|disable)\b(.*?)(?:\*/|$))");
   std::vector<Suppression> out;
-  std::istringstream in(source);
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    std::smatch m;
-    if (!std::regex_search(line, m, kComment)) continue;
-    Suppression s;
-    s.file = file;
-    s.line = number;
-    s.column = static_cast<int>(m.position(0)) + 1;
-    s.scope = m[1] == "disable-next-line" ? Suppression::Scope::kNextLine
-              : m[1] == "disable-line"    ? Suppression::Scope::kLine
-                                          : Suppression::Scope::kFile;
-    for (const auto& [name, offset] : SplitRules(m[2].str())) {
-      s.rules.push_back(name);
-      s.rule_columns.push_back(static_cast<int>(m.position(2) + offset) + 1);
-    }
-    out.push_back(std::move(s));
+  for (const SourceDirective& directive : FindSourceDirectives(source)) {
+    if (!out.empty() && out.back().line == directive.line) continue;  // one per line
+    if (std::optional<Suppression> s = SuppressionFrom(directive, file)) out.push_back(std::move(*s));
   }
   return out;
 }

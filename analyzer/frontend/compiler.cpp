@@ -16,6 +16,7 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include "core/file_io.h"
 #include "frontend/isolated_compiler.h"
 #include "frontend/lifting.h"
 #include "frontend/loop_unrolling.h"
@@ -41,18 +42,6 @@ EShLanguage ToGlslang(Stage stage) {
       return EShLangTessEvaluation;
   }
   return EShLangFragment;
-}
-
-std::string ReadFile(const fs::path& path, bool* ok) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *ok = false;
-    return {};
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  *ok = true;
-  return ss.str();
 }
 
 // Resolves #include "x" against the including file's folder, then -I folders;
@@ -146,12 +135,9 @@ class Includer : public glslang::TShader::Includer {
     const std::string identity = IdentityOf(path);
     const auto open_copies = std::count_if(chain_.begin(), chain_.end(),
                                            [&](const Open& o) { return o.identity == identity; });
-    bool ok = false;
-    auto* content = new std::string(ReadFile(path, &ok));
-    if (!ok) {
-      delete content;
-      return nullptr;
-    }
+    std::optional<std::string> text = ReadFile(path.string());
+    if (!text) return nullptr;
+    auto* content = new std::string(std::move(*text));
     // A file re-entered while it is still open is legal once if an include
     // guard skips its text; a third open copy means the guard did not, and a
     // re-entered file with #version can never be guarded (glslang wants

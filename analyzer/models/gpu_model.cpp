@@ -15,6 +15,7 @@
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
 
+#include "core/file_io.h"
 #include "core/json.h"
 #include "models/embedded.h"
 
@@ -219,14 +220,6 @@ Result<json> ParseJson(const std::string& text, const std::string& file) {
   return j;
 }
 
-std::string ReadTextFile(const fs::path& path, bool* ok) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  *ok = static_cast<bool>(in) || in.eof();
-  return ss.str();
-}
-
 Result<std::array<TierBudget, 3>> ParseTiers(const std::string& text, const std::string& file) {
   auto document = ParseJson(text, file);
   if (!document) return Error{document.error()};
@@ -404,9 +397,9 @@ Result<ModelSet> LoadModels(const std::string& models_dir) {
         files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     for (const fs::path& path : files) {
-      bool ok = false;
-      std::string text = ReadTextFile(path, &ok);
-      if (!ok) return Error{path.string() + ": error: cannot read the file"};
+      const std::optional<std::string> read = ReadFile(path.string());
+      if (!read) return Error{path.string() + ": error: cannot read the file"};
+      const std::string& text = *read;
       if (path.filename() == "tiers.json") {
         tiers_text = text;
         tiers_file = path.string();

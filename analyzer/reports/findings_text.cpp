@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/file_io.h"
+
 namespace tierlint {
 namespace {
 
@@ -12,11 +14,7 @@ std::string LineOf(const std::string& file, int line,
                    std::map<std::string, std::vector<std::string>>* cache) {
   auto it = cache->find(file);
   if (it == cache->end()) {
-    std::vector<std::string> lines;
-    std::ifstream in(file, std::ios::binary);
-    std::string l;
-    while (std::getline(in, l)) lines.push_back(l);
-    it = cache->emplace(file, std::move(lines)).first;
+    it = cache->emplace(file, ReadLines(file)).first;
   }
   if (line < 1 || line > static_cast<int>(it->second.size())) return {};
   return it->second[line - 1];

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/file_io.h"
 #include "cost/line_costs.h"
 #include "reports/html/assets.h"
 
@@ -84,10 +85,7 @@ class SourceFiles {
             "not embedded: larger than " + std::to_string(options_.max_source_bytes) + " bytes";
         return file;
       }
-      std::ifstream in(candidate, std::ios::binary);
-      std::ostringstream text;
-      text << in.rdbuf();
-      const std::string bytes = text.str();
+      const std::string bytes = ReadFile(candidate.string()).value_or("");
       if (bytes.find('\0') != std::string::npos) {
         file["note"] = "not embedded: a binary file";
         return file;

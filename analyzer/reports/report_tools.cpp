@@ -10,6 +10,8 @@
 #include <tuple>
 
 #include "core/diagnostic_json.h"
+#include "core/file_io.h"
+#include "core/format.h"
 #include "findings/finding_set.h"
 #include "findings/variant_notes.h"
 #include "reports/profile_json.h"
@@ -17,10 +19,10 @@
 namespace tierlint {
 
 Result<Json> ReadReport(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": error: cannot read the report"};
+  const std::optional<std::string> text = ReadFile(path);
+  if (!text) return Error{path + ": error: cannot read the report"};
   try {
-    Json j = Json::parse(in);
+    Json j = Json::parse(*text);
     if (!j.is_object() || !j.contains("schema") ||
         j["schema"].value("name", "") != "tierlint-report")
       return Error{path + ": error: not a tierlint JSON report (schema.name != tierlint-report)"};
@@ -194,12 +196,6 @@ std::string Label(const Json& input) {
   return label;
 }
 
-std::string Fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
-
 }  // namespace
 
 ReportDiff DiffReports(const Json& old_report, const Json& new_report) {
@@ -235,9 +231,9 @@ ReportDiff DiffReports(const Json& old_report, const Json& new_report) {
                          {"percent", Number(percent)},
                          {"registers_before", Number(reg_before)},
                          {"registers_after", Number(reg_after)}});
-      diff.text += label + " on " + g["id"].get<std::string>() + ": " + Fixed(before, 2) + " -> " +
-                   Fixed(after, 2) + " cycles (" + (percent >= 0 ? "+" : "") + Fixed(percent, 1) +
-                   "%), registers " + Fixed(reg_before, 0) + " -> " + Fixed(reg_after, 0) + "\n";
+      diff.text += label + " on " + g["id"].get<std::string>() + ": " + FormatFixed(before, 2) + " -> " +
+                   FormatFixed(after, 2) + " cycles (" + (percent >= 0 ? "+" : "") + FormatFixed(percent, 1) +
+                   "%), registers " + FormatFixed(reg_before, 0) + " -> " + FormatFixed(reg_after, 0) + "\n";
     }
   }
   for (const auto& [label, input] : old_inputs)

@@ -3,14 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/format.h"
+
 namespace tierlint {
 namespace {
-
-std::string Fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
 
 std::string Pad(const std::string& s, size_t width, bool right = false) {
   if (s.size() >= width) return s;
@@ -78,7 +74,7 @@ std::string RenderMatrix(const Json& report) {
   bool any_inexact = false;
   std::string out = Table(report, "cycles/fragment", [&](const Json& input, const Json& g) {
     const Json& longest = g.at("cycles").at("longest");
-    std::string cell = Fixed(longest.at("total").get<double>(), 1) +
+    std::string cell = FormatFixed(longest.at("total").get<double>(), 1) +
                        BoundLetter(longest.at("bound").get<std::string>());
     // A loop of unknown trip count is counted once: the number is a floor.
     if (input.contains("profile") && !input.at("profile").value("longest_exact", true)) {
@@ -102,7 +98,7 @@ std::string RenderBaselineTable(const Json& report) {
   std::string out = Table(report, "% of baseline", [](const Json&, const Json& g) {
     if (!g.contains("percent_of_baseline")) return std::string("-");
     const bool unsupported = g.contains("unsupported") && !g.at("unsupported").is_null();
-    return Fixed(g.at("percent_of_baseline").get<double>(), 0) + "% " +
+    return FormatFixed(g.at("percent_of_baseline").get<double>(), 0) + "% " +
            BoundLetter(g.at("bound").get<std::string>()) + (unsupported ? "x" : "");
   });
   out += "\nbaseline: " + report.value("baseline", std::string()) +
@@ -111,7 +107,7 @@ std::string RenderBaselineTable(const Json& report) {
          "without GL_EXT_shader_texture_lod): the cost of a port\n";
   out += "\nregisters (peak, model units) / threads in flight\n";
   out += Table(report, "registers", [](const Json&, const Json& g) {
-    std::string cell = Fixed(g.at("registers").at("peak").get<double>(), 0);
+    std::string cell = FormatFixed(g.at("registers").at("peak").get<double>(), 0);
     if (g.at("occupancy").at("threads").get<int>() > 0)
       cell += "/" + std::to_string(g.at("occupancy").at("threads").get<int>());
     if (g.at("registers").at("spills").get<bool>()) cell += "s";

@@ -96,8 +96,12 @@ TEST(Ranges, TextureSamplesAreUnormUnlessSwitchedOff) {
   auto input = AnalyzeOk(Frag("", "o = vec4(t * 2.0 + 0.5);"));
   ShaderAnalysis& a = *input.analysis;
   EXPECT_INTERVAL(StoredComponent(a), 0.5, 2.5);
-  a.set_assume_unorm_textures(false);
-  EXPECT_TRUE(StoredComponent(a).unknown());
+  ValueRangesOptions float_textures;
+  float_textures.assume_unorm_textures = false;
+  const ValueRanges ranges(a.module(), a.entry(), float_textures, &a.spirv());
+  const ValueRange* stored = Stored(a, ranges);
+  ASSERT_NE(stored, nullptr);
+  EXPECT_TRUE(stored->components[0].unknown());
 }
 
 TEST(Ranges, VaryingsAndUniformsAreUnknown) {
