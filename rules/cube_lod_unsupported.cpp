@@ -1,6 +1,6 @@
 // cube-lod-unsupported: an explicit-LOD cube map read (texCUBElod) on a GPU that
 // has none: ES 2.0 without GL_EXT_shader_texture_lod.
-#include "cost/support.h"
+#include "cost/gpu_support.h"
 #include "rules/rules.h"
 
 namespace tierlint {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "cost/support.h"
+#include "cost/gpu_support.h"
 #include "rules/rules.h"
 
 namespace tierlint {

@@ -14,9 +14,9 @@
 #include "analyses/analyzed_input.h"
 #include "analyses/shader_analysis.h"
 #include "core/diagnostic.h"
+#include "core/json.h"
 #include "cost/cost_engine.h"
 #include "models/gpu_model.h"
-#include "core/json.h"
 
 namespace tierlint {
 

@@ -25,10 +25,9 @@ std::vector<Finding> RunRules(ShaderAnalysis& analysis, const AnalyzedInput& inp
                                   ? *setting->second.severity
                                   : rule.info.default_severity;
     const bool all = rule.info.sees_unsupported_models;
-    RuleContext context(analysis, input, all ? models : runnable_models,
-                        all ? scores : runnable_scores,
-                        setting != settings.end() ? setting->second.options : kNoOptions,
-                        severity, rule.info.id);
+    RuleContext context(
+        analysis, input, all ? models : runnable_models, all ? scores : runnable_scores,
+        setting != settings.end() ? setting->second.options : kNoOptions, severity, rule.info.id);
     rule.check(context);
     for (Finding& f : context.TakeFindings()) findings.push_back(std::move(f));
   }

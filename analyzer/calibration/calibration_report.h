@@ -83,8 +83,8 @@ std::vector<const ShaderResult*> WorstShaders(const CalibrationReport& report,
 std::vector<std::string> ShaderHints(const ShaderResult& shader);
 
 // Numbers as the calibration output prints them; "n/a" when not finite.
-std::string FormatPercent(double fraction);         // 0.123 -> "12%", 0.05 -> "5.0%"
+std::string FormatPercent(double fraction);             // 0.123 -> "12%", 0.05 -> "5.0%"
 std::string FormatFixedOrNa(double value, int digits);  // fixed-point, `digits` decimals
-std::string FormatShort(double value);              // the shortest form, as in JSON
+std::string FormatShort(double value);                  // the shortest form, as in JSON
 
 }  // namespace tierlint

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "core/file_io.h"
-#include "models/embedded.h"
 #include "core/json.h"
+#include "models/embedded.h"
 
 namespace tierlint {
 namespace fs = std::filesystem;
@@ -51,8 +51,8 @@ std::string FitSource(const CalibrationReport& report, const GroupReport& group,
     << ", median rel. error " << FormatPercent(ta.median_rel_error) << " on " << ta.count
     << " training shaders; held out: rho=" << FormatFixedOrNa(ha.spearman, 2) << ", "
     << FormatPercent(ha.median_rel_error) << " on " << ha.count
-    << " (before: rho=" << FormatFixedOrNa(tb.spearman, 2) << ", " << FormatPercent(tb.median_rel_error)
-    << ")";
+    << " (before: rho=" << FormatFixedOrNa(tb.spearman, 2) << ", "
+    << FormatPercent(tb.median_rel_error) << ")";
   return s.str();
 }
 

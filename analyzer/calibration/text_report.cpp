@@ -13,12 +13,13 @@ std::string CalibrationText(const CalibrationReport& report, size_t worst) {
   if (report.skipped_rows) out << "skipped: " << report.skipped_rows << " rows not ok\n";
   auto line = [&](const std::string& name, const Agreement& train, const Agreement& held) {
     char buffer[256];
-    std::snprintf(
-        buffer, sizeof buffer, "  %-18s %4zu %7s %8s %7s    %4zu %7s %8s %7s\n", name.c_str(),
-        train.count, FormatFixedOrNa(train.spearman, 3).c_str(),
-        FormatPercent(train.median_rel_error).c_str(), FormatFixedOrNa(train.median_ratio, 2).c_str(),
-        held.count, FormatFixedOrNa(held.spearman, 3).c_str(),
-        FormatPercent(held.median_rel_error).c_str(), FormatFixedOrNa(held.median_ratio, 2).c_str());
+    std::snprintf(buffer, sizeof buffer, "  %-18s %4zu %7s %8s %7s    %4zu %7s %8s %7s\n",
+                  name.c_str(), train.count, FormatFixedOrNa(train.spearman, 3).c_str(),
+                  FormatPercent(train.median_rel_error).c_str(),
+                  FormatFixedOrNa(train.median_ratio, 2).c_str(), held.count,
+                  FormatFixedOrNa(held.spearman, 3).c_str(),
+                  FormatPercent(held.median_rel_error).c_str(),
+                  FormatFixedOrNa(held.median_ratio, 2).c_str());
     out << buffer;
   };
   for (const GroupReport& g : report.groups) {

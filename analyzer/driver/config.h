@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/diagnostic.h"
-#include "core/result.h"
 #include "core/json.h"
+#include "core/result.h"
 #include "rules/rule.h"
 
 namespace tierlint {

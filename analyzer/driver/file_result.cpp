@@ -5,7 +5,7 @@
 #include "core/diagnostic_json.h"
 #include "core/file_io.h"
 #include "core/hash.h"
-#include "cost/support.h"
+#include "cost/gpu_support.h"
 #include "driver/file_variants.h"
 #include "driver/model_selection.h"
 #include "findings/finding_set.h"

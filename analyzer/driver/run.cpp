@@ -93,9 +93,9 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
 RunResult Run(const RunOptions& options, const ModelSet& models,
               const std::vector<const GpuModel*>& selected) {
   RunResult result;
-  const ResolvedInputs resolved = options.inputs
-                                     ? *options.inputs
-                                     : ResolveInputs(options.paths, options.excludes, options.config);
+  const ResolvedInputs resolved =
+      options.inputs ? *options.inputs
+                     : ResolveInputs(options.paths, options.excludes, options.config);
   const std::vector<std::string>& files = resolved.files;
   result.diagnostics = resolved.diagnostics;
   result.bad_input = HasErrors(result.diagnostics);

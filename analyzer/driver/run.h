@@ -27,7 +27,7 @@ struct ResolvedInputs {
   // Distinct configs in the order inputs first use them; configs[0] is the
   // built-in default when some input has no config (or none was found).
   std::vector<LintConfig> configs;
-  std::vector<size_t> config_of_file;  // index into configs, per file
+  std::vector<size_t> config_of_file;   // index into configs, per file
   std::vector<Diagnostic> diagnostics;  // missing paths, folders without shaders
   // Each config that could not be loaded: its path and what its loader said
   // ("file:line:col: error: ..."). Its files are judged with the defaults.

@@ -107,8 +107,7 @@ std::string NearestRuleId(const std::string& name) {
 
 bool Suppression::Covers(const Finding& f) const {
   if (file != f.location.file) return false;
-  if (!rules.empty() && std::find(rules.begin(), rules.end(), f.rule) == rules.end())
-    return false;
+  if (!rules.empty() && std::find(rules.begin(), rules.end(), f.rule) == rules.end()) return false;
   switch (scope) {
     case Suppression::Scope::kFile:
       return true;
@@ -124,7 +123,8 @@ std::vector<Suppression> ParseSuppressions(const std::string& source, const std:
   std::vector<Suppression> out;
   for (const SourceDirective& directive : FindSourceDirectives(source)) {
     if (!out.empty() && out.back().line == directive.line) continue;  // one per line
-    if (std::optional<Suppression> s = SuppressionFrom(directive, file)) out.push_back(std::move(*s));
+    if (std::optional<Suppression> s = SuppressionFrom(directive, file))
+      out.push_back(std::move(*s));
   }
   return out;
 }

@@ -64,7 +64,8 @@ std::vector<Diagnostic> ReportDiagnostics(const Json& report) {
     for (size_t i = begin; i < end; ++i)
       per_variant.emplace_back(inputs[i].value("variant", Json::object()).value("name", ""),
                                DiagnosticsOf(inputs[i].value("diagnostics", Json::array())));
-    for (Diagnostic& diagnostic : DiagnosticsOnce(per_variant)) out.push_back(std::move(diagnostic));
+    for (Diagnostic& diagnostic : DiagnosticsOnce(per_variant))
+      out.push_back(std::move(diagnostic));
     begin = end;
   }
   return out;
@@ -231,9 +232,10 @@ ReportDiff DiffReports(const Json& old_report, const Json& new_report) {
                          {"percent", Number(percent)},
                          {"registers_before", Number(reg_before)},
                          {"registers_after", Number(reg_after)}});
-      diff.text += label + " on " + g["id"].get<std::string>() + ": " + FormatFixed(before, 2) + " -> " +
-                   FormatFixed(after, 2) + " cycles (" + (percent >= 0 ? "+" : "") + FormatFixed(percent, 1) +
-                   "%), registers " + FormatFixed(reg_before, 0) + " -> " + FormatFixed(reg_after, 0) + "\n";
+      diff.text += label + " on " + g["id"].get<std::string>() + ": " + FormatFixed(before, 2) +
+                   " -> " + FormatFixed(after, 2) + " cycles (" + (percent >= 0 ? "+" : "") +
+                   FormatFixed(percent, 1) + "%), registers " + FormatFixed(reg_before, 0) +
+                   " -> " + FormatFixed(reg_after, 0) + "\n";
     }
   }
   for (const auto& [label, input] : old_inputs)

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/diagnostic.h"
-#include "core/result.h"
 #include "core/json.h"
+#include "core/result.h"
 
 namespace tierlint {
 

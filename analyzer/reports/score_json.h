@@ -1,8 +1,8 @@
 // A variant's score on one GPU model, as JSON.
 #pragma once
 
-#include "cost/cost_engine.h"
 #include "core/json.h"
+#include "cost/cost_engine.h"
 
 namespace tierlint {
 

@@ -1,4 +1,4 @@
-#include "cost/support.h"
+#include "cost/gpu_support.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,0 +1,394 @@
+#include "cli/commands.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "calibration/json_report.h"
+#include "calibration/text_report.h"
+#include "driver/cache.h"
+#include "driver/exit_status.h"
+#include "driver/output_file.h"
+#include "driver/per_model_reports.h"
+#include "driver/run_plan.h"
+#include "reports/findings_text.h"
+#include "reports/html_report.h"
+#include "reports/sarif.h"
+#include "reports/score_json.h"
+#include "reports/text_report.h"
+#include "rules/rule.h"
+
+namespace tierlint {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool WriteOutput(const std::string& path, const std::string& text) {
+  std::string error;
+  if (WriteOutputFile(path, text, &error)) return true;
+  std::cerr << error << "\n";
+  return false;
+}
+
+std::string Dump(const Json& json) {
+  return json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+void PrintDiagnostics(const std::vector<Diagnostic>& diagnostics) {
+  for (const Diagnostic& d : diagnostics) std::cerr << FormatDiagnostic(d) << "\n";
+}
+
+// A progress bar on stderr, shown only once the work has taken a second.
+std::function<void(size_t, size_t, const std::string&)> ProgressBar() {
+  auto start =
+      std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  auto mutex = std::make_shared<std::mutex>();
+  return [start, mutex](size_t done, size_t total, const std::string& file) {
+    std::lock_guard<std::mutex> lock(*mutex);
+    if (std::chrono::steady_clock::now() - *start < std::chrono::seconds(1)) return;
+    const int width = 30;
+    const int filled = total ? static_cast<int>(width * done / total) : width;
+    std::string name = file.size() > 40 ? "..." + file.substr(file.size() - 37) : file;
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(filled, '#').c_str(),
+                 std::string(width - filled, ' ').c_str(), done, total, name.c_str());
+    if (done == total) std::fprintf(stderr, "\r%*s\r", width + 60, "");
+    std::fflush(stderr);
+  };
+}
+
+// The shared flags as a RunRequest; prints the error and returns false for a
+// value that does not parse.
+bool ToRequest(const CommonArgs& args, bool lint, RunRequest* out) {
+  RunRequest& r = *out;
+  r.paths = args.paths;
+  r.excludes = args.excludes;
+  r.gpu_ids = args.gpus;
+  if (!args.tier.empty()) r.tier = ParseTier(args.tier);
+  r.models_dir = args.models_dir;
+  r.config_file = args.config;
+  r.baseline_file = args.baseline;
+  r.variant_axes = args.variants;
+  r.max_variants = args.max_variants;
+  r.lint = lint;
+  r.jobs = args.jobs;
+  r.timeout_seconds = args.timeout;
+  r.cache_dir =
+      args.no_cache ? "" : (args.cache_dir.empty() ? ResultCache::DefaultDir() : args.cache_dir);
+  if (!args.shard.empty()) {
+    unsigned k = 0, n = 0;
+    char extra = 0;
+    if (std::sscanf(args.shard.c_str(), "%u/%u%c", &k, &n, &extra) != 2 || n == 0 || k == 0 ||
+        k > n) {
+      std::cerr << "tierlint: error: --shard wants K/N with 1 <= K <= N, not '" << args.shard
+                << "'\n";
+      return false;
+    }
+    r.shard_index = k - 1;
+    r.shard_count = n;
+  }
+  if (!args.quiet && isatty(fileno(stderr))) r.progress = ProgressBar();
+  r.input.max_file_bytes = args.max_file_size;
+  r.input.compile.include_dirs = args.include_dirs;
+  r.input.compile.entry_point = args.entry;
+  r.input.compile.max_macro_expansion = args.max_macro_expansion;
+  for (const std::string& d : args.defines) {
+    auto eq = d.find('=');
+    r.input.compile.defines.push_back(eq == std::string::npos
+                                          ? std::make_pair(d, std::string())
+                                          : std::make_pair(d.substr(0, eq), d.substr(eq + 1)));
+  }
+  if (!args.stage.empty()) {
+    r.input.stage = ParseStage(args.stage);
+    if (!r.input.stage) {
+      std::cerr << "tierlint: error: unknown stage '" << args.stage << "'\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+// What every command that analyzes shaders starts with: the plan, the run,
+// and its diagnostics printed. Null (after printing why) when the request
+// cannot run, or when --baseline failed (no table without its 100%).
+struct CommandRun {
+  std::unique_ptr<RunPlan> plan;
+  RunResult result;
+};
+std::optional<CommandRun> PlanAndRun(const CommonArgs& args, bool lint) {
+  RunRequest request;
+  if (!ToRequest(args, lint, &request)) return std::nullopt;
+  auto plan = PlanRun(request);
+  if (!plan) {
+    std::cerr << plan.error() << "\n";
+    return std::nullopt;
+  }
+  for (const std::string& warning : (*plan)->warnings) std::cerr << warning << "\n";
+  CommandRun run{std::move(plan.value()), {}};
+  run.result = Run(*run.plan);
+  PrintDiagnostics(run.result.diagnostics);
+  if (run.result.baseline_failed) return std::nullopt;
+  return run;
+}
+
+bool CreateFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) std::cerr << dir << ": error: cannot create the folder: " << ec.message() << "\n";
+  return !ec;
+}
+
+bool UseColor(const std::string& mode) {
+  if (mode == "always") return true;
+  if (mode == "never") return false;
+  const char* no_color = std::getenv("NO_COLOR");
+  if (no_color && *no_color) return false;
+  return isatty(fileno(stdout)) != 0;
+}
+
+}  // namespace
+
+int RunAnalyze(const CommonArgs& args, const std::string& format, const std::string& output) {
+  auto run = PlanAndRun(args, /*lint=*/false);
+  if (!run) return kExitBadInput;
+  const Json& report = run->result.report;
+  std::string text;
+  if (format == "json")
+    text = Dump(report);
+  else
+    text = report.contains("baseline") ? RenderBaselineTable(report) : RenderMatrix(report);
+  if (!WriteOutput(output, text)) return kExitBadInput;
+  return run->result.bad_input ? kExitBadInput : kExitOk;
+}
+
+// One JSON file per GPU model (every variant scored on it) plus index.json.
+int RunReport(const CommonArgs& args, const std::string& out_dir) {
+  auto run = PlanAndRun(args, /*lint=*/false);
+  if (!run || !CreateFolder(out_dir)) return kExitBadInput;
+  for (const ReportFile& file : PerModelReports(run->result.report))
+    if (!WriteOutput(out_dir + "/" + file.name, file.text)) return kExitBadInput;
+  // Said even with --quiet: the folder is made where the user may not expect it.
+  std::cerr << "tierlint: wrote " << run->result.report["models"].size()
+            << " model reports and index.json to " << out_dir << "/\n";
+  return run->result.bad_input ? kExitBadInput : kExitOk;
+}
+
+// `report --format html`: the run linted, as one self-contained DIR/report.html.
+int RunReportHtml(const CommonArgs& args, const std::string& out_dir) {
+  auto run = PlanAndRun(args, /*lint=*/true);
+  if (!run || !CreateFolder(out_dir)) return kExitBadInput;
+  if (!WriteOutput(out_dir + "/report.html", RenderHtml(run->result.report))) return kExitBadInput;
+  std::cerr << "tierlint: wrote " << out_dir << "/report.html\n";
+  return run->result.bad_input ? kExitBadInput : kExitOk;
+}
+
+// `html REPORT.json`: the HTML report of a saved JSON report (e.g. a CI artifact).
+int RunHtml(const std::string& path, const std::string& output, const std::string& source_root) {
+  auto report = ReadReport(path);
+  if (!report) {
+    std::cerr << report.error() << "\n";
+    return kExitBadInput;
+  }
+  HtmlOptions options;
+  options.source_root = source_root;
+  if (!WriteOutput(output, RenderHtml(*report, options))) return kExitBadInput;
+  // The page is written either way (it shows the failed inputs); the status and
+  // stderr say what the run said, as `render` does.
+  PrintDiagnostics(ReportDiagnostics(*report));
+  return ReportHasFailures(*report) ? kExitBadInput : kExitOk;
+}
+
+int RunLint(CommonArgs args, const LintArgs& lint) {
+  // For lint, --baseline REPORT.json is a previous report: only new findings
+  // count. A shader there (compare's meaning) only adds percent_of_baseline to
+  // the JSON report (for the HTML report's chart): in text or SARIF it would
+  // change nothing, and a user who meant a findings baseline would not know.
+  std::optional<Json> findings_baseline;
+  if (!args.baseline.empty()) {
+    auto baseline = ReadReport(args.baseline);
+    if (baseline) {
+      findings_baseline = baseline.value();
+      args.baseline.clear();
+    } else if (EndsWith(args.baseline, ".json")) {
+      std::cerr << baseline.error() << "\n";
+      return kExitBadInput;
+    } else if (lint.format != "json") {
+      std::cerr
+          << args.baseline << ": error: lint --baseline takes the JSON report of an "
+          << "earlier run (tierlint lint --format json -o known.json) and reports only the "
+          << "findings it does not have; a shader as the cost that is 100% changes no "
+          << "finding (it adds percent_of_baseline to --format json; the table is compare's)\n";
+      return kExitBadInput;
+    }
+  }
+  auto run = PlanAndRun(args, /*lint=*/true);
+  if (!run) return kExitBadInput;
+  RunResult& result = run->result;
+  if (findings_baseline) FilterBaselineFindings(&result.report, *findings_baseline);
+  std::string text;
+  if (lint.format == "json")
+    text = Dump(result.report);
+  else if (lint.format == "sarif")
+    text = Dump(ToSarif(result.report));
+  else
+    text = RenderFindings(result.report, UseColor(lint.color));
+  if (!WriteOutput(lint.output, text)) return kExitBadInput;
+  if (result.bad_input) return kExitBadInput;
+  return FindingsExitStatus(result.report, EffectiveFailOn(lint.fail_on, run->plan->fail_on));
+}
+
+int ListRules(const std::string& format) {
+  Json list = Json::array();
+  std::string text;
+  for (const Rule& rule : AllRules()) {
+    list.push_back({{"id", rule.info.id},
+                    {"severity", SeverityName(rule.info.default_severity)},
+                    {"summary", rule.info.summary}});
+    char line[512];
+    std::snprintf(line, sizeof line, "%-28s %-8s %s\n", rule.info.id.c_str(),
+                  SeverityName(rule.info.default_severity), rule.info.summary.c_str());
+    text += line;
+  }
+  WriteOutput("", format == "json" ? list.dump(2) + "\n" : text);
+  return kExitOk;
+}
+
+int RunExplain(const std::string& id) {
+  const Rule* rule = FindRule(id);
+  if (!rule) {
+    std::cerr << "tierlint: error: unknown rule '" << id << "' (see `tierlint rules`)\n";
+    return kExitBadInput;
+  }
+  WriteOutput("", RuleMarkdown(rule->info));
+  return kExitOk;
+}
+
+int RunConfigDump(const std::string& config_path, const std::string& for_path) {
+  LintConfig config;
+  std::optional<std::string> path = config_path.empty() ? FindConfigFor(for_path + "/x")
+                                                        : std::optional<std::string>(config_path);
+  if (path) {
+    auto loaded = LoadConfig(*path);
+    if (!loaded) {
+      std::cerr << loaded.error() << "\n";
+      return kExitBadInput;
+    }
+    config = loaded.value();
+  }
+  WriteOutput("", ConfigToJson(config).dump(2) + "\n");
+  return kExitOk;
+}
+
+int RunMerge(const std::vector<std::string>& paths, const std::string& output,
+             const MergeOptions& options) {
+  std::vector<Json> reports;
+  for (const std::string& path : paths) {
+    auto report = ReadReport(path);
+    if (!report) {
+      std::cerr << report.error() << "\n";
+      return kExitBadInput;
+    }
+    reports.push_back(std::move(report.value()));
+  }
+  std::vector<std::string> warnings;
+  auto merged = MergeReports(reports, paths, options, &warnings);
+  if (!merged) {
+    std::cerr << "tierlint: error: " << merged.error() << "\n";
+    return kExitBadInput;
+  }
+  for (const std::string& w : warnings) std::cerr << "tierlint: warning: " << w << "\n";
+  return WriteOutput(output, merged->dump(2, ' ', false, Json::error_handler_t::replace) + "\n")
+             ? kExitOk
+             : kExitBadInput;
+}
+
+int RunRender(const std::string& path, const std::string& format, const std::string& output,
+              const std::string& color) {
+  auto report = ReadReport(path);
+  if (!report) {
+    std::cerr << report.error() << "\n";
+    return kExitBadInput;
+  }
+  // As the run that saved the report: its diagnostics on stderr, exit 2 when an
+  // input failed (a CI step that renders the artifact fails as the run did).
+  PrintDiagnostics(ReportDiagnostics(*report));
+  std::string text;
+  if (format == "sarif")
+    text = ToSarif(*report).dump(2) + "\n";
+  else if (format == "matrix")
+    text = RenderMatrix(*report);
+  else
+    text = RenderFindings(*report, UseColor(color));
+  if (!WriteOutput(output, text)) return kExitBadInput;
+  return ReportHasFailures(*report) ? kExitBadInput : kExitOk;
+}
+
+int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,
+            double fail_above) {
+  auto old_report = ReadReport(old_path);
+  auto new_report = ReadReport(new_path);
+  for (const auto* r : {&old_report, &new_report})
+    if (!*r) {
+      std::cerr << r->error() << "\n";
+      return kExitBadInput;
+    }
+  ReportDiff diff = DiffReports(*old_report, *new_report);
+  WriteOutput("", format == "json"
+                      ? diff.json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"
+                      : diff.text);
+  return fail_above >= 0 && diff.worst_increase_percent > fail_above ? 1 : kExitOk;
+}
+
+int RunModels(const std::string& models_dir, const std::string& format) {
+  auto models = LoadModels(models_dir);
+  if (!models) {
+    std::cerr << models.error() << "\n";
+    return kExitBadInput;
+  }
+  Json list = Json::array();
+  for (const GpuModel& m : models->models) list.push_back(ModelSummaryJson(m));
+  WriteOutput("", format == "json" ? list.dump(2) + "\n" : RenderModels(list));
+  return kExitOk;
+}
+
+int RunCalibrate(CalibrateArgs args) {
+  if (!args.out.empty() && !args.options.fit) {
+    std::cerr << "tierlint: error: --out writes the fitted model; it needs --fit\n";
+    return kExitBadInput;
+  }
+  if (!args.quiet && isatty(fileno(stderr))) args.options.progress = ProgressBar();
+  auto report = Calibrate(args.options);
+  if (!report) {
+    const std::string& e = report.error();
+    std::cerr << (e.find(": error: ") == std::string::npos ? "tierlint: error: " : "") << e << "\n";
+    return kExitBadInput;
+  }
+  if (!args.out.empty()) {
+    if (report->model_document.empty()) {
+      std::cerr << "tierlint: note: the fit changed no number; " << args.out << " not written\n";
+    } else if (!WriteOutput(args.out, report->model_document)) {
+      return kExitBadInput;
+    } else {
+      std::cerr << "tierlint: wrote " << args.out << "; review it, then put it in a --models "
+                << "folder as " << report->gpu_id << ".json\n";
+    }
+  }
+  WriteOutput("", args.format == "json"
+                      ? CalibrationJson(*report, args.worst)
+                                .dump(2, ' ', false, Json::error_handler_t::replace) +
+                            "\n"
+                      : CalibrationText(*report, args.worst));
+  return kExitOk;
+}
+
+}  // namespace tierlint

@@ -1,0 +1,99 @@
+// The subcommands: each turns its parsed flags into a library call and prints
+// what comes back (text or JSON to stdout or -o, diagnostics to stderr), and
+// returns the exit status (driver/exit_status.h). main.cpp declares the flags.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "calibration/runner.h"
+#include "reports/report_tools.h"
+
+namespace tierlint {
+
+// Options shared by the subcommands that analyze shaders.
+struct CommonArgs {
+  std::vector<std::string> paths;
+  std::vector<std::string> excludes;
+  std::vector<std::string> defines;
+  std::vector<std::string> include_dirs;
+  std::string stage;
+  std::string entry = "main";
+  std::vector<std::string> gpus;
+  std::string tier;
+  std::string models_dir;
+  std::string baseline;
+  size_t max_file_size = 4u << 20;
+  std::vector<std::string> variants;
+  size_t max_variants = 256;
+  uint64_t max_macro_expansion = 262144;
+  std::string config;
+  size_t jobs = 0;      // 0 = the machine's cores
+  double timeout = 20;  // seconds one input may spend in the compiler
+  std::string cache_dir;
+  bool no_cache = false;
+  std::string shard;
+  bool quiet = false;
+};
+
+struct LintArgs {
+  std::string format = "text";
+  std::string output;
+  std::string fail_on;
+  std::string color = "auto";
+};
+
+struct CalibrateArgs {
+  CalibrateOptions options;
+  std::string out;  // --out: the fitted model file
+  std::string format = "text";
+  size_t worst = 5;
+  bool quiet = false;
+};
+
+// `analyze` and `compare`: the matrix of cycles per variant and GPU, or with
+// --baseline the seed's table of % of the baseline; --format json: the report.
+int RunAnalyze(const CommonArgs& args, const std::string& format, const std::string& output);
+
+// One JSON file per GPU model (every variant scored on it) plus index.json.
+int RunReport(const CommonArgs& args, const std::string& out_dir);
+
+// `report --format html`: the run linted, as one self-contained DIR/report.html.
+int RunReportHtml(const CommonArgs& args, const std::string& out_dir);
+
+// `html REPORT.json`: the HTML report of a saved JSON report (e.g. a CI artifact).
+int RunHtml(const std::string& path, const std::string& output, const std::string& source_root);
+
+// `lint`: findings like a compiler's (text), JSON or SARIF; exit 1 when one
+// reaches --fail-on. --baseline REPORT.json keeps only findings it lacks.
+int RunLint(CommonArgs args, const LintArgs& lint);
+
+// `rules`: every rule with its default severity and summary.
+int ListRules(const std::string& format);
+
+// `explain RULE`: the rule's documentation.
+int RunExplain(const std::string& id);
+
+// `config --dump`: the effective configuration of a folder, as JSON.
+int RunConfigDump(const std::string& config_path, const std::string& for_path);
+
+// `merge`: the --shard reports of one run as the report the unsharded run prints.
+int RunMerge(const std::vector<std::string>& paths, const std::string& output,
+             const MergeOptions& options);
+
+// `render`: a saved JSON report as text findings, the matrix or SARIF.
+int RunRender(const std::string& path, const std::string& format, const std::string& output,
+              const std::string& color);
+
+// `diff OLD NEW`: per shader, variant and GPU, the change in cycles and registers.
+int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,
+            double fail_above);
+
+// `models`: the GPU models, as a table or JSON.
+int RunModels(const std::string& models_dir, const std::string& format);
+
+// `calibrate`: a model against a compiler's statistics; --fit proposes numbers.
+int RunCalibrate(CalibrateArgs args);
+
+}  // namespace tierlint
