@@ -2,7 +2,9 @@
 # Installs the Debian 12 packages tierlint needs that are missing (apt-get as
 # root, sudo otherwise). Usage: install-deps.sh [--test]
 set -euo pipefail
-packages=(cmake ninja-build g++ glslang-dev spirv-tools nlohmann-json3-dev libcli11-dev
+# glslang-tools: glslang-dev's CMake config names /usr/bin/glslangValidator, which only it ships
+# (glslang-dev merely suggests it), so configuring fails without it.
+packages=(cmake ninja-build g++ glslang-dev glslang-tools spirv-tools nlohmann-json3-dev libcli11-dev
           libvalijson-dev libgtest-dev libxxhash-dev)
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(python3 python3-jsonschema pre-commit git clang libclang-rt-14-dev chromium chromium-driver python3-selenium bc time)
