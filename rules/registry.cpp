@@ -1,22 +1,51 @@
-// The rule registry: one line per rule, sorted by id.
+// The rule registry: the one list of the rules. Adding a rule is its file
+// under rules/, one line in TIERLINT_RULES below (sorted by id;
+// scripts/new-rule.py inserts it) and its fixture tests/rules/<id>.frag. The
+// list both declares each rule's factory and builds AllRules(), so no header
+// repeats it. An explicit list rather than self-registering static objects: the
+// linker drops the object file of a static library that nothing references,
+// and the rule in it.
 #include <cmath>
 #include <cstdio>
 
 #include "rules/rules.h"
 
+// RULE(factory) for every rule, sorted by id: `Rule factory();` is defined in
+// rules/<id>.cpp.
+#define TIERLINT_RULES(RULE)         \
+  RULE(AluTexImbalanceRule)          \
+  RULE(ComplexOpPressureRule)        \
+  RULE(CubeLodExpensiveRule)         \
+  RULE(CubeLodUnsupportedRule)       \
+  RULE(DependentTextureReadRule)     \
+  RULE(EsslVersionUnsupportedRule)   \
+  RULE(Fp16CancellationRule)         \
+  RULE(Fp16ConstantOverflowRule)     \
+  RULE(Fp16ConstantUnderflowRule)    \
+  RULE(Fp16DivisorUnderflowRule)     \
+  RULE(Fp16IntermediateOverflowRule) \
+  RULE(HighpOnFp16OnlyPipeRule)      \
+  RULE(PerPixelLodRule)              \
+  RULE(PerVertexCandidateRule)       \
+  RULE(PowGammaConversionRule)       \
+  RULE(RegisterFileOverflowRule)     \
+  RULE(RegisterPressureRule)         \
+  RULE(RegisterSpillRule)            \
+  RULE(TierBudgetExceededRule)       \
+  RULE(UnusedSuppressionRule)        \
+  RULE(VectorLaneUnderuseRule)       \
+  RULE(VectorLanesWastedRule)
+
 namespace tierlint {
 
+#define TIERLINT_DECLARE_RULE(factory) Rule factory();
+TIERLINT_RULES(TIERLINT_DECLARE_RULE)
+#undef TIERLINT_DECLARE_RULE
+
 const std::vector<Rule>& AllRules() {
-  static const auto* rules = new std::vector<Rule>{
-      AluTexImbalanceRule(),      ComplexOpPressureRule(),        CubeLodExpensiveRule(),
-      CubeLodUnsupportedRule(),   DependentTextureReadRule(),     EsslVersionUnsupportedRule(),
-      Fp16CancellationRule(),     Fp16ConstantOverflowRule(),     Fp16ConstantUnderflowRule(),
-      Fp16DivisorUnderflowRule(), Fp16IntermediateOverflowRule(), HighpOnFp16OnlyPipeRule(),
-      PerPixelLodRule(),          PerVertexCandidateRule(),       PowGammaConversionRule(),
-      RegisterFileOverflowRule(), RegisterPressureRule(),         RegisterSpillRule(),
-      TierBudgetExceededRule(),   UnusedSuppressionRule(),        VectorLaneUnderuseRule(),
-      VectorLanesWastedRule(),
-  };
+#define TIERLINT_CALL_RULE(factory) factory(),
+  static const auto* rules = new std::vector<Rule>{TIERLINT_RULES(TIERLINT_CALL_RULE)};
+#undef TIERLINT_CALL_RULE
   return *rules;
 }
 

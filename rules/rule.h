@@ -2,7 +2,8 @@
 // file under rules/ with its metadata — id named after the pattern it flags,
 // summary, docs with fixed headings, default severity, options with defaults —
 // and one check function that reads the shared analyses and the GPU scores.
-// Adding a rule touches its file, one sorted line in registry.cpp, and its fixture.
+// Adding a rule touches its file, one sorted line in registry.cpp, and its fixture
+// (scripts/new-rule.py writes all three; docs/rules/<id>.md is then regenerated).
 #pragma once
 
 #include <functional>

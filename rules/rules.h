@@ -1,4 +1,5 @@
-// Declarations of every rule factory (one per file) and helpers they share.
+// Helpers the rules share (rules/helpers.cpp, rules/registry.cpp). The rules
+// themselves are listed once, in rules/registry.cpp.
 #pragma once
 
 #include <regex>
@@ -66,9 +67,6 @@ std::string Fp16OpPhrase(const std::string& op);
 // "vec4 registers" or "32-bit registers": the unit the model counts in.
 const char* RegisterUnit(const StageModel& stage);
 
-// One FP16 hazard rule (rules/fp16_*.cpp): reports the hazards of `kind` on
-// every model where the hazard's value runs at FP16; `message` is built from
-// the hazard (model-independent), the note adds why the model runs it at FP16.
 // The fp16-* rules' "Models affected" text.
 inline constexpr const char* kFp16ModelsAffected =
     "Models on which the value runs at FP16, by the precision mode of the shader's stage in the "
@@ -79,6 +77,9 @@ inline constexpr const char* kFp16ModelsAffected =
     "exponent range than FP16, so FP16's limits (65504, smallest normal 6.1e-05) do not apply "
     "there, though its precision is below FP32.";
 
+// One FP16 hazard rule (rules/fp16_*.cpp): reports the hazards of `kind` on
+// every model where the hazard's value runs at FP16; `message` is built from
+// the hazard (model-independent), the note adds why the model runs it at FP16.
 // `wanted`, when given, keeps only some hazards of the kind.
 void CheckFp16Hazards(RuleContext& ctx, HazardKind kind,
                       const std::function<std::string(const Fp16Hazard&)>& message,
@@ -87,28 +88,5 @@ void CheckFp16Hazards(RuleContext& ctx, HazardKind kind,
 // The register-spill / register-file-overflow check: reports each score whose
 // peak exceeds the register file, on models that can (or cannot) spill.
 void CheckRegisterExcess(RuleContext& ctx, bool can_spill, const std::string& message);
-
-Rule AluTexImbalanceRule();
-Rule ComplexOpPressureRule();
-Rule CubeLodExpensiveRule();
-Rule CubeLodUnsupportedRule();
-Rule DependentTextureReadRule();
-Rule EsslVersionUnsupportedRule();
-Rule Fp16CancellationRule();
-Rule Fp16ConstantOverflowRule();
-Rule Fp16ConstantUnderflowRule();
-Rule Fp16DivisorUnderflowRule();
-Rule Fp16IntermediateOverflowRule();
-Rule HighpOnFp16OnlyPipeRule();
-Rule PerPixelLodRule();
-Rule PerVertexCandidateRule();
-Rule PowGammaConversionRule();
-Rule RegisterFileOverflowRule();
-Rule RegisterPressureRule();
-Rule RegisterSpillRule();
-Rule TierBudgetExceededRule();
-Rule UnusedSuppressionRule();
-Rule VectorLaneUnderuseRule();
-Rule VectorLanesWastedRule();
 
 }  // namespace tierlint
