@@ -60,22 +60,10 @@ class SourceClassifier {
     const OpCostEntry& entry = EntryFor(module_, d);
     if (entry.category != OpCategory::kArithmetic && entry.category != OpCategory::kFree)
       return Source::kPixel;
-    switch (d.opcode) {
-      case spv::OpPhi:
-      case spv::OpFunctionCall:
-      case spv::OpDPdx:
-      case spv::OpDPdy:
-      case spv::OpFwidth:
-      case spv::OpDPdxFine:
-      case spv::OpDPdyFine:
-      case spv::OpFwidthFine:
-      case spv::OpDPdxCoarse:
-      case spv::OpDPdyCoarse:
-      case spv::OpFwidthCoarse:
-        return Source::kPixel;
-      default:
-        break;
-    }
+    // Derivatives exist only per pixel; a phi merges values by a branch the
+    // vertex shader does not take; a call is not followed.
+    if (entry.reads_quad_neighbours || d.opcode == spv::OpPhi || d.opcode == spv::OpFunctionCall)
+      return Source::kPixel;
     // Operands that are ids (shuffle selectors and extract indices are literals).
     size_t id_operands = d.operands.size();
     if (d.opcode == spv::OpVectorShuffle || d.opcode == spv::OpCompositeInsert)

@@ -352,6 +352,8 @@ bool Fp16Hazards::ComputeRounded(const ir::Instruction& d, uint32_t component, i
     const std::optional<double> c = ConstantComponent(operand, sub(operand));
     return c && IsPowerOfTwo(*c);
   };
+  // The op adds no rounding of its own: the component is as rounded as its inputs.
+  if (EntryFor(module_, d).adds_no_rounding) return any_rounded(0, ops.size(), 1);
   switch (d.opcode) {
     case spv::OpLoad:
     case spv::OpUndef:
@@ -362,10 +364,6 @@ bool Fp16Hazards::ComputeRounded(const ir::Instruction& d, uint32_t component, i
     case spv::OpImageFetch:
     case spv::OpImageGather:
       return false;
-    case spv::OpFNegate:
-    case spv::OpCopyObject:
-    case spv::OpFConvert:
-      return any_rounded(0, 1, 1);
     case spv::OpCompositeExtract: {
       if (ops.size() < 2) return true;
       const ir::Type* source = module_.type(module_.def(ops[0]) ? module_.def(ops[0])->type : 0);
@@ -404,25 +402,6 @@ bool Fp16Hazards::ComputeRounded(const ir::Instruction& d, uint32_t component, i
       if (pow2(ops[1])) return rounded(ops[0], sub(ops[0]));
       if (pow2(ops[0])) return rounded(ops[1], sub(ops[1]));
       return true;
-    case spv::OpExtInst:
-      if (!module_.IsGlslStd450(d)) return true;
-      switch (d.ext_opcode) {
-        case GLSLstd450FAbs:
-        case GLSLstd450FMin:
-        case GLSLstd450FMax:
-        case GLSLstd450NMin:
-        case GLSLstd450NMax:
-        case GLSLstd450FClamp:
-        case GLSLstd450NClamp:
-        case GLSLstd450Floor:
-        case GLSLstd450Ceil:
-        case GLSLstd450Trunc:
-        case GLSLstd450Round:
-        case GLSLstd450RoundEven:
-          return any_rounded(0, ops.size(), 1);
-        default:
-          return true;
-      }
     default:
       return true;
   }
@@ -438,59 +417,26 @@ bool Fp16Hazards::FeedsDivisor(ir::Id id, int depth) const {
   for (const auto& [use, index] : it->second) {
     const spv::Op op = use->opcode;
     if ((op == spv::OpFDiv || op == spv::OpFMod || op == spv::OpFRem) && index == 1) return true;
-    bool through = false;
-    switch (op) {
-      // An absolute error survives additions: 1 - NoH^2 + a^2 still carries it.
-      case spv::OpFAdd:
-      case spv::OpFSub:
-      case spv::OpFMul:
-      case spv::OpVectorTimesScalar:
-      case spv::OpFNegate:
-      case spv::OpCopyObject:
-      case spv::OpFConvert:
-      case spv::OpCompositeExtract:
-      case spv::OpCompositeConstruct:
-      case spv::OpVectorShuffle:
-      case spv::OpPhi:
-      case spv::OpSelect:
-      case spv::OpDot:
-        through = true;
-        break;
-      case spv::OpExtInst:
-        if (!module_.IsGlslStd450(*use)) break;
-        switch (use->ext_opcode) {
-          case GLSLstd450InverseSqrt:
-          case GLSLstd450Log:
-          case GLSLstd450Log2:
-          case GLSLstd450Normalize:
-            return true;
-          case GLSLstd450Pow: {
-            // As a base only when the exponent can be <= 0 (pow(0, e > 0) = 0).
-            const Interval exponent =
-                use->operands.size() > 1 ? ranges_.HullOf(use->operands[1]) : Interval();
-            if (index == 0 && (exponent.empty() || exponent.lo <= 0)) return true;
-            break;
-          }
-          case GLSLstd450Fma:
-            through = true;
-            break;
-          case GLSLstd450Sqrt:
-          case GLSLstd450FAbs:
-          case GLSLstd450FMin:
-          case GLSLstd450FMax:
-          case GLSLstd450NMin:
-          case GLSLstd450NMax:
-          case GLSLstd450FClamp:
-          case GLSLstd450NClamp:
-            through = true;
-            break;
-          default:
-            break;
+    if (module_.IsGlslStd450(*use)) {
+      switch (use->ext_opcode) {
+        case GLSLstd450InverseSqrt:
+        case GLSLstd450Log:
+        case GLSLstd450Log2:
+        case GLSLstd450Normalize:
+          return true;
+        case GLSLstd450Pow: {
+          // As a base only when the exponent can be <= 0 (pow(0, e > 0) = 0).
+          const Interval exponent =
+              use->operands.size() > 1 ? ranges_.HullOf(use->operands[1]) : Interval();
+          if (index == 0 && (exponent.empty() || exponent.lo <= 0)) return true;
+          break;
         }
-        break;
-      default:
-        break;
+        default:
+          break;
+      }
     }
+    // An absolute error survives additions: 1 - NoH^2 + a^2 still carries it.
+    const bool through = EntryFor(module_, *use).carries_error;
     if (through && use->result && use->result != id && FeedsDivisor(use->result, depth + 1))
       return true;
   }

@@ -4,8 +4,6 @@
 #include <bitset>
 #include <cmath>
 
-#include <glslang/SPIRV/GLSL.std.450.h>
-
 #include "analyses/op_table.h"
 
 namespace tierlint {
@@ -18,192 +16,6 @@ constexpr size_t kMaxPackBlock = 4096;
 uint32_t PopCount(uint64_t mask) { return static_cast<uint32_t>(std::bitset<64>(mask).count()); }
 
 uint64_t LowBits(uint32_t n) { return n >= 64 ? ~0ull : ((1ull << n) - 1); }
-
-// Core instructions whose result component i depends only on operand component i.
-bool IsComponentWiseCore(spv::Op op) {
-  switch (op) {
-    case spv::OpFAdd:
-    case spv::OpFSub:
-    case spv::OpFMul:
-    case spv::OpFDiv:
-    case spv::OpFMod:
-    case spv::OpFRem:
-    case spv::OpFNegate:
-    case spv::OpIAdd:
-    case spv::OpISub:
-    case spv::OpIMul:
-    case spv::OpUDiv:
-    case spv::OpSDiv:
-    case spv::OpUMod:
-    case spv::OpSMod:
-    case spv::OpSRem:
-    case spv::OpSNegate:
-    case spv::OpConvertFToU:
-    case spv::OpConvertFToS:
-    case spv::OpConvertSToF:
-    case spv::OpConvertUToF:
-    case spv::OpUConvert:
-    case spv::OpSConvert:
-    case spv::OpFConvert:
-    case spv::OpQuantizeToF16:
-    case spv::OpCopyObject:
-    case spv::OpShiftLeftLogical:
-    case spv::OpShiftRightLogical:
-    case spv::OpShiftRightArithmetic:
-    case spv::OpBitwiseAnd:
-    case spv::OpBitwiseOr:
-    case spv::OpBitwiseXor:
-    case spv::OpNot:
-    case spv::OpBitReverse:
-    case spv::OpBitCount:
-    case spv::OpIEqual:
-    case spv::OpINotEqual:
-    case spv::OpUGreaterThan:
-    case spv::OpSGreaterThan:
-    case spv::OpUGreaterThanEqual:
-    case spv::OpSGreaterThanEqual:
-    case spv::OpULessThan:
-    case spv::OpSLessThan:
-    case spv::OpULessThanEqual:
-    case spv::OpSLessThanEqual:
-    case spv::OpFOrdEqual:
-    case spv::OpFUnordEqual:
-    case spv::OpFOrdNotEqual:
-    case spv::OpFUnordNotEqual:
-    case spv::OpFOrdLessThan:
-    case spv::OpFUnordLessThan:
-    case spv::OpFOrdGreaterThan:
-    case spv::OpFUnordGreaterThan:
-    case spv::OpFOrdLessThanEqual:
-    case spv::OpFUnordLessThanEqual:
-    case spv::OpFOrdGreaterThanEqual:
-    case spv::OpFUnordGreaterThanEqual:
-    case spv::OpIsNan:
-    case spv::OpIsInf:
-    case spv::OpLogicalEqual:
-    case spv::OpLogicalNotEqual:
-    case spv::OpLogicalOr:
-    case spv::OpLogicalAnd:
-    case spv::OpLogicalNot:
-    case spv::OpSelect:
-    case spv::OpDPdx:
-    case spv::OpDPdy:
-    case spv::OpFwidth:
-    case spv::OpDPdxFine:
-    case spv::OpDPdyFine:
-    case spv::OpFwidthFine:
-    case spv::OpDPdxCoarse:
-    case spv::OpDPdyCoarse:
-    case spv::OpFwidthCoarse:
-    case spv::OpMatrixTimesScalar:
-    case spv::OpVectorTimesScalar:
-      return true;
-    default:
-      return false;
-  }
-}
-
-bool IsComponentWiseStd450(uint32_t ext) {
-  switch (ext) {
-    case GLSLstd450Round:
-    case GLSLstd450RoundEven:
-    case GLSLstd450Trunc:
-    case GLSLstd450FAbs:
-    case GLSLstd450SAbs:
-    case GLSLstd450FSign:
-    case GLSLstd450SSign:
-    case GLSLstd450Floor:
-    case GLSLstd450Ceil:
-    case GLSLstd450Fract:
-    case GLSLstd450Radians:
-    case GLSLstd450Degrees:
-    case GLSLstd450Sin:
-    case GLSLstd450Cos:
-    case GLSLstd450Tan:
-    case GLSLstd450Asin:
-    case GLSLstd450Acos:
-    case GLSLstd450Atan:
-    case GLSLstd450Sinh:
-    case GLSLstd450Cosh:
-    case GLSLstd450Tanh:
-    case GLSLstd450Asinh:
-    case GLSLstd450Acosh:
-    case GLSLstd450Atanh:
-    case GLSLstd450Atan2:
-    case GLSLstd450Pow:
-    case GLSLstd450Exp:
-    case GLSLstd450Log:
-    case GLSLstd450Exp2:
-    case GLSLstd450Log2:
-    case GLSLstd450Sqrt:
-    case GLSLstd450InverseSqrt:
-    case GLSLstd450FMin:
-    case GLSLstd450UMin:
-    case GLSLstd450SMin:
-    case GLSLstd450FMax:
-    case GLSLstd450UMax:
-    case GLSLstd450SMax:
-    case GLSLstd450FClamp:
-    case GLSLstd450UClamp:
-    case GLSLstd450SClamp:
-    case GLSLstd450FMix:
-    case GLSLstd450IMix:
-    case GLSLstd450Step:
-    case GLSLstd450SmoothStep:
-    case GLSLstd450Fma:
-    case GLSLstd450Ldexp:
-    case GLSLstd450FindILsb:
-    case GLSLstd450FindSMsb:
-    case GLSLstd450FindUMsb:
-    case GLSLstd450NMin:
-    case GLSLstd450NMax:
-    case GLSLstd450NClamp:
-      return true;
-    default:
-      return false;
-  }
-}
-
-// Ops a vec4 ALU issues as one lane each, so that independent scalar / vec2
-// instances of the same op can share one instruction.
-bool IsPackable(const ir::Module& module, const ir::Instruction& instruction) {
-  switch (instruction.opcode) {
-    case spv::OpFAdd:
-    case spv::OpFSub:
-    case spv::OpFMul:
-    case spv::OpIAdd:
-    case spv::OpISub:
-    case spv::OpIMul:
-      return true;
-    case spv::OpExtInst:
-      if (!module.IsGlslStd450(instruction)) return false;
-      switch (instruction.ext_opcode) {
-        case GLSLstd450Fma:
-        case GLSLstd450FMin:
-        case GLSLstd450FMax:
-        case GLSLstd450NMin:
-        case GLSLstd450NMax:
-        case GLSLstd450FClamp:
-        case GLSLstd450NClamp:
-        case GLSLstd450FMix:
-        case GLSLstd450Floor:
-        case GLSLstd450Ceil:
-        case GLSLstd450Fract:
-        case GLSLstd450Trunc:
-        case GLSLstd450Round:
-        case GLSLstd450Step:
-        case GLSLstd450SMin:
-        case GLSLstd450SMax:
-        case GLSLstd450UMin:
-        case GLSLstd450UMax:
-          return true;
-        default:
-          return false;
-      }
-    default:
-      return false;
-  }
-}
 
 bool HasSideEffects(spv::Op op) {
   return op == spv::OpFunctionCall || (op >= spv::OpAtomicLoad && op <= spv::OpAtomicXor) ||
@@ -476,21 +288,15 @@ void LaneUsage::Propagate(const ir::Instruction& instruction) {
       for (size_t i = 0; i < ops.size(); ++i)
         if (i != 3) DemandAll(ops[i]);
       return;
-    case spv::OpExtInst:
-      if (IsComponentWiseStd450(instruction.ext_opcode)) {
-        component_wise(0);
-        return;
-      }
-      for (uint32_t operand : ops) DemandAll(operand);  // dot-like and matrix functions
-      return;
     default:
       break;
   }
-  if (IsComponentWiseCore(op)) {
+  if (EntryFor(module_, instruction).component_wise) {
     component_wise(0);
     return;
   }
-  for (uint32_t operand : ops) DemandAll(operand);  // reductions, matrices, loads, unknown ops
+  // Reductions (dot-like functions), matrices, loads, unknown ops.
+  for (uint32_t operand : ops) DemandAll(operand);
 }
 
 void LaneUsage::CountVec4() {
@@ -574,17 +380,14 @@ void LaneUsage::CountVec4() {
       vec4_.issued_components += w.simple;
       vec4_.vector_instructions += w.vector;
       const uint32_t n = module_.ComponentCount(instruction.type);
-      const bool per_component =
-          (instruction.opcode == spv::OpExtInst ? IsComponentWiseStd450(instruction.ext_opcode)
-                                                : IsComponentWiseCore(instruction.opcode)) &&
-          n >= 1 && n <= 64;
+      const bool per_component = entry.component_wise && n >= 1 && n <= 64;
       const uint64_t used = DemandedMask(instruction.result);
       if (per_component)
         vec4_.useful_components += w.simple * PopCount(used & LowBits(n)) / n;
       else if (used)
         vec4_.useful_components += w.simple;
 
-      if (!pack || n > 2 || w.vector != 1 || !IsPackable(module_, instruction)) continue;
+      if (!pack || n > 2 || w.vector != 1 || !entry.lane_packable) continue;
       const bool relaxed = module_.IsRelaxed(instruction);
       bool placed = false;
       for (Group& g : groups) {

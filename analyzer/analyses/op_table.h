@@ -66,6 +66,26 @@ struct OpCostEntry {
   ComplexOp complex_b = ComplexOp::kCount;
   float complex_b_per_n = 0, complex_b_fixed = 0;
   float vector_per_chunk = 0;  // vector instructions per 4 components of the basis
+
+  // Properties of the operation that analyses and rules read instead of
+  // keeping their own opcode lists.
+
+  // Result component i depends only on component i of each operand (a scalar
+  // operand of a vector op is read by every component): lane demand flows
+  // through it component by component.
+  bool component_wise = false;
+  // A vec4 ALU issues it one lane per component, so independent scalar / vec2
+  // instances of the same op can share one vector instruction.
+  bool lane_packable = false;
+  // A derivative: it reads the other fragments of the 2x2 quad, so only the
+  // fragment stage can compute it.
+  bool reads_quad_neighbours = false;
+  // The result is an operand's value moved, negated, picked (min, max, clamp)
+  // or rounded to an integer: the op adds no rounding error of its own.
+  bool adds_no_rounding = false;
+  // An absolute error in an operand survives into the result (sums, products,
+  // moves, guards): an error upstream of a divisor still reaches it.
+  bool carries_error = false;
 };
 
 // Looks up the row for a core opcode or a GLSL.std.450 instruction.
