@@ -81,6 +81,12 @@ Result<LintConfig> ParseConfig(const std::string& text, const std::string& path)
     return Error{path + ":" + std::to_string(line) + ":" + std::to_string(column) +
                  ": error: malformed JSON" +
                  (detail == std::string::npos ? "" : ": " + what.substr(detail))};
+  } catch (const Json::out_of_range& e) {
+    // A number no double holds (1e999) is out_of_range, not a parse_error.
+    const std::string what = e.what();
+    const auto detail = what.find("number overflow");
+    return Error{path + ": error: malformed JSON" +
+                 (detail == std::string::npos ? "" : ": " + what.substr(detail))};
   }
   if (!j.is_object()) return KeyError(path, "/", "expected an object");
   LintConfig config;

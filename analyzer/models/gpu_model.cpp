@@ -228,6 +228,12 @@ Result<json> ParseJson(const std::string& text, const std::string& file) {
     return Error{
         file + ":" + std::to_string(line) + ":" + std::to_string(column) +
         ": error: malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos))};
+  } catch (const json::out_of_range& e) {
+    // A number no double holds (1e999) is out_of_range, not a parse_error.
+    const std::string what = e.what();
+    const auto pos = what.find("number overflow");
+    return Error{
+        file + ": error: malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos))};
   }
 }
 

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -26,28 +28,61 @@ namespace {
 
 namespace fs = std::filesystem;
 
-size_t Replay(const std::string& kind, int (*target)(const uint8_t*, size_t)) {
-  static const bool initialized = (SourceFuzzerInitialize(nullptr, nullptr), true);
-  (void)initialized;
+struct RegressionInput {
+  fs::path path;
+  std::string bytes;
+};
+
+// The inputs in tests/data/fuzz-regressions/<kind>/ (README.md aside).
+std::vector<RegressionInput> Inputs(const std::string& kind) {
   const fs::path dir = fs::path(TIERLINT_SOURCE_DIR) / "tests/data/fuzz-regressions" / kind;
-  size_t count = 0;
+  std::vector<RegressionInput> inputs;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     if (!entry.is_regular_file() || entry.path().filename() == "README.md") continue;
     std::ifstream in(entry.path(), std::ios::binary);
     std::ostringstream bytes;
     bytes << in.rdbuf();
-    const std::string data = bytes.str();
-    SCOPED_TRACE(entry.path().string());
-    EXPECT_EQ(target(reinterpret_cast<const uint8_t*>(data.data()), data.size()), 0);
-    ++count;
+    inputs.push_back({entry.path(), bytes.str()});
   }
-  return count;
+  return inputs;
+}
+
+// Runs every input of `kind` through `target`; each folder must hold inputs,
+// so that a folder missing from the checkout (or renamed) fails the test
+// instead of letting it pass over nothing.
+void Replay(const std::string& kind, int (*target)(const uint8_t*, size_t)) {
+  static const bool initialized = (SourceFuzzerInitialize(nullptr, nullptr), true);
+  (void)initialized;
+  const std::vector<RegressionInput> inputs = Inputs(kind);
+  EXPECT_FALSE(inputs.empty()) << "no inputs in tests/data/fuzz-regressions/" << kind;
+  for (const RegressionInput& input : inputs) {
+    SCOPED_TRACE(input.path.string());
+    EXPECT_EQ(target(reinterpret_cast<const uint8_t*>(input.bytes.data()), input.bytes.size()), 0);
+  }
 }
 
 TEST(FuzzRegressions, SourceInputs) { Replay("source", SourceFuzzerTestOneInput); }
 TEST(FuzzRegressions, SpirvInputs) { Replay("spirv", SpirvFuzzerTestOneInput); }
 TEST(FuzzRegressions, ConfigInputs) { Replay("config", ConfigFuzzerTestOneInput); }
+
+// The config inputs are all malformed as a .tierlint.json (malformed JSON,
+// wrong types, out-of-range numbers, invalid UTF-8, nesting a parser may
+// recurse on): besides not crashing, the parser rejects each with an error
+// value that names the file.
+TEST(FuzzRegressions, ConfigInputsAreRejected) {
+  const std::vector<RegressionInput> inputs = Inputs("config");
+  EXPECT_FALSE(inputs.empty());
+  for (const RegressionInput& input : inputs) {
+    const Result<LintConfig> config = ParseConfig(input.bytes, "regression/.tierlint.json");
+    if (config.ok()) {
+      ADD_FAILURE() << input.path << " is accepted as a .tierlint.json";
+      continue;
+    }
+    EXPECT_NE(config.error().find("regression/.tierlint.json"), std::string::npos)
+        << input.path << ": " << config.error();
+  }
+}
 
 }  // namespace
 }  // namespace tierlint
