@@ -80,30 +80,8 @@ TEST(ControlFlow, DiamondTakesTheDearerArmOnTheLongestPathAndTheCheaperOnTheShor
 
 // vec4 acc = vec4(0); for (int i = 0; i < 4; ++i) acc += a; o = acc;
 TEST(ControlFlow, ConstantTripLoopIsMultipliedOutOnBothPaths) {
-  const ir::Module module = ModuleFromAssembly(R"(
-       %main = OpFunction %void None %void_fn
-      %entry = OpLabel
-         %la = OpLoad %v4float %a
-               OpBranch %header
-     %header = OpLabel
-          %i = OpPhi %int %int_0 %entry %i_next %continue
-        %acc = OpPhi %v4float %zero_4 %entry %acc_next %continue
-               OpLoopMerge %merge %continue None
-               OpBranch %cond
-       %cond = OpLabel
-          %c = OpSLessThan %bool %i %int_4
-               OpBranchConditional %c %body %merge
-       %body = OpLabel
-   %acc_next = OpFAdd %v4float %acc %la
-               OpBranch %continue
-   %continue = OpLabel
-     %i_next = OpIAdd %int %i %int_1
-               OpBranch %header
-      %merge = OpLabel
-               OpStore %o %acc
-               OpReturn
-               OpFunctionEnd
-)");
+  const ir::Module module =
+      ModuleFromAssembly(testing::AccumulateLoop("%int_4", "", "OpStore %o %acc"));
   ASSERT_EQ(module.functions.size(), 1u);
   const ControlFlow flow(module, module.functions[0]);
   ASSERT_EQ(flow.loops().size(), 1u);
@@ -129,31 +107,8 @@ TEST(ControlFlow, ConstantTripLoopIsMultipliedOutOnBothPaths) {
 
 // vec4 acc = vec4(0); for (int i = 0; i < n; ++i) acc += a; o = acc;  (body costs 10)
 TEST(ControlFlow, UnknownTripLoopCountsOnceOnTheLongestPathAndNoneOnTheShortest) {
-  const ir::Module module = ModuleFromAssembly(R"(
-       %main = OpFunction %void None %void_fn
-      %entry = OpLabel
-         %la = OpLoad %v4float %a
-         %ln = OpLoad %int %n
-               OpBranch %header
-     %header = OpLabel
-          %i = OpPhi %int %int_0 %entry %i_next %continue
-        %acc = OpPhi %v4float %zero_4 %entry %acc_next %continue
-               OpLoopMerge %merge %continue None
-               OpBranch %cond
-       %cond = OpLabel
-          %c = OpSLessThan %bool %i %ln
-               OpBranchConditional %c %body %merge
-       %body = OpLabel
-   %acc_next = OpFAdd %v4float %acc %la
-               OpBranch %continue
-   %continue = OpLabel
-     %i_next = OpIAdd %int %i %int_1
-               OpBranch %header
-      %merge = OpLabel
-               OpStore %o %acc
-               OpReturn
-               OpFunctionEnd
-)");
+  const ir::Module module =
+      ModuleFromAssembly(testing::AccumulateLoop("%ln", "%ln = OpLoad %int %n", "OpStore %o %acc"));
   ASSERT_EQ(module.functions.size(), 1u);
   const ControlFlow flow(module, module.functions[0]);
   ASSERT_EQ(flow.loops().size(), 1u);

@@ -124,32 +124,8 @@ TEST(RegisterPressure, DiamondCountsEachArmAndThePhiOnItsEdge) {
 // a is read in every iteration and b after the loop: both stay live around the
 // back edge, also in the continue block, which reads neither.
 TEST(RegisterPressure, ValuesLiveAcrossALoopStayLiveAroundTheBackEdge) {
-  const ir::Module module = ModuleFromAssembly(R"(
-       %main = OpFunction %void None %void_fn
-      %entry = OpLabel
-         %la = OpLoad %v4float %a
-         %lb = OpLoad %v4float %b
-               OpBranch %header
-     %header = OpLabel
-          %i = OpPhi %int %int_0 %entry %i_next %continue
-        %acc = OpPhi %v4float %zero_4 %entry %acc_next %continue
-               OpLoopMerge %merge %continue None
-               OpBranch %cond
-       %cond = OpLabel
-          %c = OpSLessThan %bool %i %int_4
-               OpBranchConditional %c %body %merge
-       %body = OpLabel
-   %acc_next = OpFAdd %v4float %acc %la
-               OpBranch %continue
-   %continue = OpLabel
-     %i_next = OpIAdd %int %i %int_1
-               OpBranch %header
-      %merge = OpLabel
-        %sum = OpFAdd %v4float %acc %lb
-               OpStore %o %sum
-               OpReturn
-               OpFunctionEnd
-)");
+  const ir::Module module = ModuleFromAssembly(testing::AccumulateLoop(
+      "%int_4", "%lb = OpLoad %v4float %b", "%sum = OpFAdd %v4float %acc %lb\nOpStore %o %sum"));
   ASSERT_EQ(module.functions.size(), 1u);
   const RegisterPressure pressure(module, module.functions[0]);
   // Header: branch, loop merge, acc (i, acc, a, b); i (i, a, b).

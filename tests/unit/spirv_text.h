@@ -55,6 +55,44 @@ inline constexpr const char* kSpirvTypes = R"(
      %zero_4 = OpConstantComposite %v4float %float_0 %float_0 %float_0 %float_0
 )";
 
+// The function of
+//   vec4 acc = vec4(0); for (int i = 0; i < LIMIT; ++i) acc += a;
+// as glslang emits it, with `before` at the end of the entry block (after
+// %la = a) and `after` in the merge block (it may read %acc), then OpReturn.
+// Blocks: 0 entry, 1 header (phis %i, %acc), 2 condition (%c = %i < `limit`),
+// 3 body (%acc_next = %acc + %la), 4 continue (%i_next = %i + 1), 5 merge.
+inline std::string AccumulateLoop(const std::string& limit, const std::string& before,
+                                  const std::string& after) {
+  return R"(
+       %main = OpFunction %void None %void_fn
+      %entry = OpLabel
+         %la = OpLoad %v4float %a
+)" + before +
+         R"(
+               OpBranch %header
+     %header = OpLabel
+          %i = OpPhi %int %int_0 %entry %i_next %continue
+        %acc = OpPhi %v4float %zero_4 %entry %acc_next %continue
+               OpLoopMerge %merge %continue None
+               OpBranch %cond
+       %cond = OpLabel
+          %c = OpSLessThan %bool %i )" +
+         limit + R"(
+               OpBranchConditional %c %body %merge
+       %body = OpLabel
+   %acc_next = OpFAdd %v4float %acc %la
+               OpBranch %continue
+   %continue = OpLabel
+     %i_next = OpIAdd %int %i %int_1
+               OpBranch %header
+      %merge = OpLabel
+)" + after +
+         R"(
+               OpReturn
+               OpFunctionEnd
+)";
+}
+
 // Assembles the preamble, `decorations` and `function` (the text from
 // `%main = OpFunction` to `OpFunctionEnd`) and reads it into the IR; fails the
 // test (and returns an empty module) when the text does not assemble or read.
