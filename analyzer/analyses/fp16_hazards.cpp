@@ -338,8 +338,9 @@ bool Fp16Hazards::IsRounded(ir::Id id, uint32_t component, int depth) const {
   return rounded;
 }
 
-bool Fp16Hazards::ComputeRounded(const ir::Instruction& d, uint32_t component, int depth) const {
-  const auto& ops = d.operands;
+bool Fp16Hazards::ComputeRounded(const ir::Instruction& instruction, uint32_t component,
+                                 int depth) const {
+  const auto& ops = instruction.operands;
   // The component of an operand that feeds `component` of a component-wise op.
   auto sub = [&](ir::Id operand) { return WidthOf(operand) == 1 ? 0u : component; };
   auto rounded = [&](ir::Id operand, uint32_t c) { return IsRounded(operand, c, depth + 1); };
@@ -353,8 +354,8 @@ bool Fp16Hazards::ComputeRounded(const ir::Instruction& d, uint32_t component, i
     return c && IsPowerOfTwo(*c);
   };
   // The op adds no rounding of its own: the component is as rounded as its inputs.
-  if (EntryFor(module_, d).adds_no_rounding) return any_rounded(0, ops.size(), 1);
-  switch (d.opcode) {
+  if (EntryFor(module_, instruction).adds_no_rounding) return any_rounded(0, ops.size(), 1);
+  switch (instruction.opcode) {
     case spv::OpLoad:
     case spv::OpUndef:
     case spv::OpImageSampleImplicitLod:

@@ -180,8 +180,7 @@ AluWork OpCounts::ComponentWork(const ir::Instruction& instruction, const OpCost
   auto components_of = [&](ir::Id id) -> uint32_t {
     if (const ir::Instruction* d = module_.def(id)) return module_.ComponentCount(d->type);
     if (const ir::Constant* c = module_.constant(id)) return module_.ComponentCount(c->type);
-    auto var = module_.variables.find(id);
-    return var == module_.variables.end() ? 1 : 1;
+    return 1u;  // a variable (a pointer), a literal or an unknown id
   };
   AluWork work;
   switch (instruction.opcode) {

@@ -9,7 +9,9 @@ double GlesNeeded(const LanguageInfo& language) {
   if (language.kind != SourceKind::kGlsl || !language.es || language.vulkan ||
       language.version < 300)
     return 0;
-  return language.version / 100 + (language.version % 100) / 100.0;
+  // The major version is an integer division on purpose: 310 -> 3 + 0.10.
+  return language.version / 100 +  // NOLINT(bugprone-integer-division)
+         (language.version % 100) / 100.0;
 }
 
 bool HasCubeLod(const GpuModel& model) {

@@ -9,18 +9,20 @@
 
 #include <gtest/gtest.h>
 
+// The fuzz targets' own sources, renamed so the three entry points coexist:
+// the test replays the inputs through exactly the code the fuzzers run.
 #define LLVMFuzzerInitialize SourceFuzzerInitialize
 #define LLVMFuzzerTestOneInput SourceFuzzerTestOneInput
-#include "fuzz/source_fuzzer.cpp"
+#include "fuzz/source_fuzzer.cpp"  // NOLINT(bugprone-suspicious-include)
 #undef LLVMFuzzerInitialize
 #undef LLVMFuzzerTestOneInput
 #define LLVMFuzzerInitialize SpirvFuzzerInitialize
 #define LLVMFuzzerTestOneInput SpirvFuzzerTestOneInput
-#include "fuzz/spirv_fuzzer.cpp"
+#include "fuzz/spirv_fuzzer.cpp"  // NOLINT(bugprone-suspicious-include)
 #undef LLVMFuzzerInitialize
 #undef LLVMFuzzerTestOneInput
 #define LLVMFuzzerTestOneInput ConfigFuzzerTestOneInput
-#include "fuzz/config_fuzzer.cpp"
+#include "fuzz/config_fuzzer.cpp"  // NOLINT(bugprone-suspicious-include)
 #undef LLVMFuzzerTestOneInput
 
 namespace tierlint {

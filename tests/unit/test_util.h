@@ -11,7 +11,8 @@ namespace tierlint::testing {
 
 inline AnalyzedInput Analyze(const std::string& source, Stage stage = Stage::kFragment,
                              SourceKind kind = SourceKind::kGlsl,
-                             const std::string& path = "test.frag", CompileOptions options = {}) {
+                             const std::string& path = "test.frag",
+                             const CompileOptions& options = {}) {
   return AnalyzeSource(path, source, stage, kind, options);
 }
 
