@@ -51,9 +51,7 @@ const std::vector<Rule>& AllRules() {
 
 std::string FormatNumber(double value) {
   char buffer[64];
-  if (std::fabs(value - std::round(value)) < 1e-9)
-    std::snprintf(buffer, sizeof buffer, "%.0f", value);
-  else if (std::fabs(value) >= 100)
+  if (std::fabs(value - std::round(value)) < 1e-9 || std::fabs(value) >= 100)
     std::snprintf(buffer, sizeof buffer, "%.0f", value);
   else
     std::snprintf(buffer, sizeof buffer, "%.1f", value);
