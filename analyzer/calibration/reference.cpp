@@ -250,7 +250,8 @@ Result<json> ParseReferenceJson(const std::string& text, const std::string& file
   json document;
   JsonSyntaxError syntax;
   if (!ParseJsonText(text, &document, &syntax))
-    return ErrorAt(file, syntax.line, "malformed JSON: " + syntax.message);
+    return syntax.located ? ErrorAt(file, syntax.line, "malformed JSON: " + syntax.message)
+                          : Error{file + ": error: malformed JSON: " + syntax.message};
   return document;
 }
 

@@ -19,4 +19,13 @@ JsonSyntaxError SyntaxErrorAt(const std::string& text, size_t byte, const std::s
   return error;
 }
 
+JsonSyntaxError NumberOverflowError(const std::string& what) {
+  JsonSyntaxError error;
+  error.located = false;
+  const size_t message = what.find("number overflow");
+  error.message = message == std::string::npos ? what : what.substr(message);
+  error.description = error.message;
+  return error;
+}
+
 }  // namespace tierlint

@@ -25,6 +25,8 @@ inline Json Number(double value) {
 // Where a JSON text stopped parsing, in the terms an editor shows (nlohmann
 // reports a byte offset), and what nlohmann said about it.
 struct JsonSyntaxError {
+  // False for a number no double holds (1e999): nlohmann says no position.
+  bool located = true;
   int line = 1;
   int column = 1;
   // nlohmann's message from "parse error at ...", without its exception id.
@@ -33,9 +35,17 @@ struct JsonSyntaxError {
   // parsing value - ..."), for messages that already start with line:column;
   // "" when nlohmann gave none.
   std::string description;
+
+  // ":line:col" to put after the file name, "" when not located.
+  std::string Position() const {
+    return located ? ":" + std::to_string(line) + ":" + std::to_string(column) : "";
+  }
 };
 
 JsonSyntaxError SyntaxErrorAt(const std::string& text, size_t byte, const std::string& what);
+// A number too large for a double (nlohmann's out_of_range 406), which
+// nlohmann reports without a position.
+JsonSyntaxError NumberOverflowError(const std::string& what);
 
 // Parses `text` into `*out` (Json or nlohmann::json); a syntax error is a value,
 // never an exception across the caller.
@@ -46,6 +56,9 @@ bool ParseJsonText(const std::string& text, JsonType* out, JsonSyntaxError* erro
     return true;
   } catch (const nlohmann::json::parse_error& e) {
     *error = SyntaxErrorAt(text, e.byte, e.what());
+    return false;
+  } catch (const nlohmann::json::out_of_range& e) {
+    *error = NumberOverflowError(e.what());
     return false;
   }
 }

@@ -60,8 +60,7 @@ Result<LintConfig> ParseConfig(const std::string& text, const std::string& path)
   Json j;
   JsonSyntaxError syntax;
   if (!ParseJsonText(text, &j, &syntax))
-    return Error{path + ":" + std::to_string(syntax.line) + ":" + std::to_string(syntax.column) +
-                 ": error: malformed JSON" +
+    return Error{path + syntax.Position() + ": error: malformed JSON" +
                  (syntax.description.empty() ? "" : ": " + syntax.description)};
   if (!j.is_object()) return KeyError(path, "/", "expected an object");
   LintConfig config;

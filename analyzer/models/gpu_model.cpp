@@ -215,8 +215,7 @@ Result<json> ParseJson(const std::string& text, const std::string& file) {
   json j;
   JsonSyntaxError syntax;
   if (!ParseJsonText(text, &j, &syntax))
-    return Error{file + ":" + std::to_string(syntax.line) + ":" + std::to_string(syntax.column) +
-                 ": error: malformed JSON: " + syntax.message};
+    return Error{file + syntax.Position() + ": error: malformed JSON: " + syntax.message};
   return j;
 }
 
