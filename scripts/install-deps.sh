@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(cmake ninja-build g++ glslang-dev glslang-tools spirv-tools nlohmann-json3-dev libcli11-dev
           libvalijson-dev libgtest-dev libxxhash-dev)
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(python3 python3-jsonschema pre-commit git clang libclang-rt-14-dev chromium chromium-driver python3-selenium bc time)
+  packages+=(python3 python3-jsonschema pre-commit git clang clang-tidy libclang-rt-14-dev chromium chromium-driver python3-selenium bc time)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -17,6 +17,18 @@ std::string VariantList(const std::vector<std::string>& variants) {
   return (variants.size() == 1 ? "variant " : "variants ") + list;
 }
 
+// What says which finding it is (rule, severity, place, message), from a
+// finding's JSON as the cache keeps it or as a report prints it.
+Finding FindingIdentityFromJson(const Json& j) {
+  Finding f;
+  f.rule = j.at("rule").get<std::string>();
+  f.severity = ParseSeverity(j.at("severity").get<std::string>()).value_or(Severity::kWarning);
+  f.location = {j.at("file").get<std::string>(), j.at("line").get<int>(),
+                j.at("column").get<int>()};
+  f.message = j.at("message").get<std::string>();
+  return f;
+}
+
 }  // namespace
 
 void FindingSet::Add(const Finding& finding, const std::string& input_file,
@@ -109,12 +121,7 @@ void FindingSet::ApplySuppressions(std::vector<Suppression>& suppressions) {
 }
 
 void FindingSet::AddRendered(const Json& j) {
-  Finding f;
-  f.rule = j.at("rule").get<std::string>();
-  f.severity = ParseSeverity(j.at("severity").get<std::string>()).value_or(Severity::kWarning);
-  f.location = {j.at("file").get<std::string>(), j.at("line").get<int>(),
-                j.at("column").get<int>()};
-  f.message = j.at("message").get<std::string>();
+  Finding f = FindingIdentityFromJson(j);
   const Json& notes = j.at("model_notes");
   const Json& sources = j.at("note_sources");
   const Json& data = j.at("data");
@@ -161,12 +168,7 @@ Json FindingToJson(const Finding& f) {
 }
 
 Finding FindingFromJson(const Json& j) {
-  Finding f;
-  f.rule = j.at("rule").get<std::string>();
-  f.severity = ParseSeverity(j.at("severity").get<std::string>()).value_or(Severity::kWarning);
-  f.location = {j.at("file").get<std::string>(), j.at("line").get<int>(),
-                j.at("column").get<int>()};
-  f.message = j.at("message").get<std::string>();
+  Finding f = FindingIdentityFromJson(j);
   f.note = j.at("note").get<std::string>();
   f.model = j.at("model").get<std::string>();
   f.data = j.at("data");

@@ -98,21 +98,25 @@ def first_difference(expected, actual):
     return f"lengths differ: {len(e)} expected lines, {len(a)} actual"
 
 
+def compare_golden(path, data, what):
+    """Checks `data` against the golden file at `path` (rewrites it when updating)."""
+    if UPDATE:
+        write(path, data)
+        return
+    label = os.path.relpath(path, SOURCE)
+    if not os.path.exists(path):
+        check(False, f"{label}: no golden file (run with TIERLINT_UPDATE_GOLDEN=1)")
+        return
+    expected = read(path)
+    if expected != data:
+        check(False, f"{what} differs from {label} at {first_difference(expected, data)}")
+
+
 def check_bundled():
     for name, args, want_rc in BUNDLED:
         rc, data = output_of(args, SOURCE)
         check(rc == want_rc, f"tierlint {' '.join(args)}: exit {rc}, wanted {want_rc}")
-        path = os.path.join(GOLDEN, name)
-        if UPDATE:
-            write(path, data)
-            continue
-        if not os.path.exists(path):
-            check(False, f"{name}: no golden file (run with TIERLINT_UPDATE_GOLDEN=1)")
-            continue
-        expected = read(path)
-        check(expected == data,
-              f"{name} (tierlint {' '.join(args)}) differs from tests/golden/{name} at "
-              f"{first_difference(expected, data) if expected != data else ''}")
+        compare_golden(os.path.join(GOLDEN, name), data, f"tierlint {' '.join(args)}")
 
 
 def check_rule_fixtures():
@@ -128,13 +132,8 @@ def check_rule_fixtures():
                 "--color", "never", *COMMON]
         rc, data = output_of(args, SOURCE)
         check(rc == 0, f"tierlint {' '.join(args)}: exit {rc}")
-        path = os.path.join(fixtures, name + ".expected.txt")
-        if UPDATE:
-            write(path, data)
-            continue
-        expected = read(path) if os.path.exists(path) else b""
-        check(expected == data, f"tests/rules/{name}.expected.txt differs: " +
-              (first_difference(expected, data) if expected != data else ""))
+        compare_golden(os.path.join(fixtures, name + ".expected.txt"), data,
+                       f"tierlint {' '.join(args)}")
 
 
 def check_report_folder():
@@ -145,13 +144,7 @@ def check_report_folder():
     data = b""
     for name in sorted(os.listdir(out_dir)):
         data += f"== {name} ==\n".encode() + read(os.path.join(out_dir, name))
-    path = os.path.join(GOLDEN, "shaders.report-folder.txt")
-    if UPDATE:
-        write(path, data)
-    else:
-        expected = read(path) if os.path.exists(path) else b""
-        check(expected == data, "shaders.report-folder.txt differs: " +
-              (first_difference(expected, data) if expected != data else ""))
+    compare_golden(os.path.join(GOLDEN, "shaders.report-folder.txt"), data, "report --out")
 
 
 def check_html():
@@ -161,13 +154,7 @@ def check_html():
     run("lint", "shaders", "--format", "json", "--fail-on", "never", "-o", report, *COMMON)
     rc, data = output_of(["html", report], SOURCE)
     check(rc == 0, f"tierlint html: exit {rc}")
-    path = os.path.join(GOLDEN, "shaders.lint.html")
-    if UPDATE:
-        write(path, data)
-    else:
-        expected = read(path) if os.path.exists(path) else b""
-        check(expected == data, "shaders.lint.html differs: " +
-              (first_difference(expected, data) if expected != data else ""))
+    compare_golden(os.path.join(GOLDEN, "shaders.lint.html"), data, "tierlint html")
 
 
 def check_corpus():
@@ -197,9 +184,8 @@ def check_corpus():
                   "previous build")
     if UPDATE:
         write(digest_file, "".join(lines).encode())
-    else:
-        shutil.rmtree(actual_dir, ignore_errors=True) if not any(
-            os.scandir(actual_dir)) else None
+    if not os.listdir(actual_dir):  # kept only when it holds an output to look at
+        shutil.rmtree(actual_dir, ignore_errors=True)
 
 
 check_bundled()
