@@ -36,7 +36,7 @@ Bound HiOf(const Interval& a) { return {a.hi, a.HiKnown()}; }
 
 double UpperBoundSum(double a, double b) {
   const double s = a + b;
-  return std::isnan(s) ? kInf : s;
+  return std::isnan(s) ? kInf : s;  // NOLINT(bugprone-narrowing-conversions): double to double
 }
 double BoundProduct(double a, double b) { return (a == 0 || b == 0) ? 0.0 : a * b; }
 

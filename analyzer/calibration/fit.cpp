@@ -72,7 +72,7 @@ struct Param {
 };
 
 Param SourcedParam(const std::string& key, Kind kind, bool registers,
-                   std::function<Sourced&(StageModel&)> get) {
+                   const std::function<Sourced&(StageModel&)>& get) {
   std::string pointer = "/" + key;
   std::replace(pointer.begin(), pointer.end(), '.', '/');
   return {key,
@@ -244,7 +244,7 @@ std::vector<std::string> FitParameterKeys() {
 StageFit FitStage(const GpuModel& model, Stage stage, const TierBudget& budget,
                   const std::vector<FitSample>& samples, const FitOptions& options) {
   StageFit fit;
-  const StageModel start = model.stage(stage);
+  const StageModel& start = model.stage(stage);
   fit.stage = start;
   Objective objective(model, stage, budget, samples, options);
   fit.cycle_samples = objective.Count(false);

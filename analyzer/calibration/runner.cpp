@@ -198,6 +198,11 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
         targets.push_back({t, "the report's core"});
   } else if (targets.empty()) {
     targets = model->calibration_targets;
+    // An override file (--models) without a "calibration" entry, such as one
+    // an earlier --fit --out wrote, keeps the bundled model's targets.
+    if (targets.empty() && !options.models_dir.empty())
+      if (auto bundled = LoadModels(""))
+        if (const GpuModel* same = bundled->Find(model->id)) targets = same->calibration_targets;
   }
   if (targets.empty()) {
     std::string known;

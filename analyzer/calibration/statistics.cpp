@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numeric>
 
@@ -56,10 +57,11 @@ double RelativeError(double model, double reference) {
 double Median(std::vector<double> values) {
   if (values.empty()) return kNaN;
   const size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(mid);
+  std::nth_element(values.begin(), middle, values.end());
   const double upper = values[mid];
   if (values.size() % 2) return upper;
-  const double lower = *std::max_element(values.begin(), values.begin() + mid);
+  const double lower = *std::max_element(values.begin(), middle);
   return (lower + upper) / 2.0;
 }
 

@@ -56,7 +56,9 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
 }  // namespace
 }  // namespace tierlint
 
-int main(int argc, char** argv) {
+// An exception other than CLI11's parse errors is an internal error: it ends the
+// process loudly (a signal exit CI cannot miss) rather than as a normal status.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using namespace tierlint;
   InstallInterruptHandlers();
   CLI::App app{"tierlint: shader cost analyzer and tier-budget linter for mobile GPUs"};

@@ -9,6 +9,6 @@ namespace tierlint {
 
 Json DiagnosticToJson(const Diagnostic& diagnostic);
 // The inverse of DiagnosticToJson (throws on a malformed object).
-Diagnostic DiagnosticFromJson(const Json& json);
+Diagnostic DiagnosticFromJson(const Json& d);
 
 }  // namespace tierlint

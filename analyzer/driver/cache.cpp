@@ -89,7 +89,9 @@ std::string ExecutableBuildId() {
           for (int i = 0; i < info->dlpi_phnum; ++i) {
             const ElfW(Phdr)& phdr = info->dlpi_phdr[i];
             if (phdr.p_type != PT_NOTE) continue;
-            const char* at = reinterpret_cast<const char*>(info->dlpi_addr + phdr.p_vaddr);
+            // The notes are at the object's load address plus their offset.
+            const char* at = reinterpret_cast<const char*>(  // NOLINT(performance-no-int-to-ptr)
+                info->dlpi_addr + phdr.p_vaddr);
             const char* end = at + phdr.p_memsz;
             while (at + sizeof(ElfW(Nhdr)) <= end) {
               const auto* note = reinterpret_cast<const ElfW(Nhdr)*>(at);

@@ -24,8 +24,8 @@ namespace tierlint {
 // the run itself.
 struct ResolvedInputs {
   std::vector<std::string> files;
-  // Distinct configs in the order inputs first use them; configs[0] is the
-  // built-in default when some input has no config (or none was found).
+  // Distinct configs in the order inputs first use them, the built-in default
+  // standing for inputs that have none (and alone when there is no input).
   std::vector<LintConfig> configs;
   std::vector<size_t> config_of_file;   // index into configs, per file
   std::vector<Diagnostic> diagnostics;  // missing paths, folders without shaders
@@ -61,12 +61,14 @@ struct RunOptions {
   std::function<void(size_t done, size_t total, const std::string& file)> progress;
 };
 
-struct RunResult {
+// (nlohmann::json members: their constructors are not noexcept.)
+struct RunResult {  // NOLINT(bugprone-exception-escape)
   Json report;
   bool bad_input = false;        // an input failed: exit status 2
   bool baseline_failed = false;  // --baseline cannot be analyzed: nothing else was
   // To print on stderr: the run's own, then each file's once (with the
-  // variants that gave it), in input order, as ReportDiagnostics(report) gives them.
+  // variants that gave it), in input order, as ReportDiagnostics(report) gives
+  // them; when the baseline failed, the run's own only.
   std::vector<Diagnostic> diagnostics;
 };
 

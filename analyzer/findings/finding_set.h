@@ -19,7 +19,7 @@ class FindingSet {
  public:
   void Add(const Finding& finding, const std::string& input_file, const std::string& variant);
   // Adds a finding as ToJson printed it (merging shard reports).
-  void AddRendered(const Json& finding);
+  void AddRendered(const Json& j);
   // Drops suppressed findings and adds `unused-suppression` findings.
   void ApplySuppressions(std::vector<Suppression>& suppressions);
   // Models are listed in `model_order` (the report's order); variants and

@@ -61,8 +61,9 @@ bool IsLineBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f
 // The suppression a directive writes, if any: right after a comment opener
 // (`// tierlint: disable-line a`, `/* tierlint: disable */`), a keyword that
 // ends at a word boundary, then the rule list to the `*/` or the end of the
-// directive's line. A '\r' in the list makes it none: suppressions have never
-// matched on CRLF lines, and this refactor keeps what they match.
+// directive's line. A '\r' in the list makes it none: a suppression on a CRLF
+// line ends in '\r' and is not read (a known limitation; the fix changes what
+// CRLF files report, so it is its own change).
 std::optional<Suppression> SuppressionFrom(const SourceDirective& directive,
                                            const std::string& file) {
   if (directive.opener_column == 0) return std::nullopt;

@@ -387,7 +387,7 @@ std::optional<Diagnostic> CheckMacroExpansion(const CompileInput& input,
                                               const std::string& text,
                                               const std::string& full_preamble) {
   if (options.max_macro_expansion == 0) return std::nullopt;
-  if (text.find("#") == std::string::npos && full_preamble.empty()) return std::nullopt;
+  if (text.find('#') == std::string::npos && full_preamble.empty()) return std::nullopt;
   std::vector<MacroSourceText> texts{{"", full_preamble}, {input.path, text}};
   Includer includer(input.path, options.include_dirs, options.max_include_depth);
   constexpr size_t kMostFiles = 256;
@@ -395,7 +395,8 @@ std::optional<Diagnostic> CheckMacroExpansion(const CompileInput& input,
   // Depth-first, as the preprocessor reads them; `releaseInclude` keeps the
   // includer's chain (its cycle check) in step. `content` is a copy: `texts` grows.
   std::function<void(std::string, const std::string&, size_t)> gather =
-      [&](std::string content, const std::string& from, size_t depth) {
+      [&](std::string content,  // NOLINT(performance-unnecessary-value-param): see above
+          const std::string& from, size_t depth) {
         for (const auto& [system, header] : IncludeDirectives(content)) {
           if (texts.size() >= kMostFiles) return;
           auto* result = system ? includer.includeSystem(header.c_str(), from.c_str(), depth + 1)

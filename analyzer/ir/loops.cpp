@@ -112,7 +112,7 @@ void ComputeTripCount(const ir::Module& module, const ir::Function& function,
   };
   const ir::Constant* init = nullptr;
   const ir::Instruction* step_instruction = nullptr;
-  for (int pair = 0; pair < 2; ++pair) {
+  for (size_t pair = 0; pair < 2; ++pair) {
     ir::Id value = phi->operands[2 * pair];
     ir::Id from = phi->operands[2 * pair + 1];
     if (in_loop(from))

@@ -87,7 +87,7 @@ std::string OneDecimal(double value, bool trim) {
 }
 
 // A table cell: one line, no column breaks.
-std::string Cell(std::string text) {
+std::string Cell(const std::string& text) {
   std::string out;
   for (char c : text) {
     if (c == '\n')

@@ -19,10 +19,13 @@
 namespace tierlint {
 
 Result<Json> ReadReport(const std::string& path) {
-  const std::optional<std::string> text = ReadFile(path);
-  if (!text) return Error{path + ": error: cannot read the report"};
+  // Parsed as it streams in (not core/file_io's ReadFile): a report can be
+  // large, and a read error (a folder given as the report) is an exception
+  // the message below names.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": error: cannot read the report"};
   try {
-    Json j = Json::parse(*text);
+    Json j = Json::parse(in);
     if (!j.is_object() || !j.contains("schema") ||
         j["schema"].value("name", "") != "tierlint-report")
       return Error{path + ": error: not a tierlint JSON report (schema.name != tierlint-report)"};

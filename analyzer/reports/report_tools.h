@@ -36,7 +36,7 @@ struct MergeOptions {
 Result<Json> MergeReports(const std::vector<Json>& shards, const std::vector<std::string>& names,
                           const MergeOptions& options, std::vector<std::string>* warnings);
 
-struct ReportDiff {
+struct ReportDiff {  // NOLINT(bugprone-exception-escape): nlohmann::json members
   Json json;         // {"changes": [...], "added": [...], "removed": [...]}
   std::string text;  // one line per change
   double worst_increase_percent = 0;

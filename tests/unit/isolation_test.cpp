@@ -245,7 +245,8 @@ TEST(SpirvReader, NeverReadsOutOfBounds) {
   ASSERT_TRUE(compiled.ok);
   const std::vector<uint32_t>& words = compiled.spirv;
   for (size_t size = 0; size <= words.size(); ++size) {
-    std::vector<uint32_t> prefix(words.begin(), words.begin() + size);  // exact-size buffer
+    std::vector<uint32_t> prefix(words.begin(),  // exact-size buffer
+                                 words.begin() + static_cast<std::ptrdiff_t>(size));
     (void)ir::ReadSpirv(prefix);
   }
   std::mt19937 random(1234);
