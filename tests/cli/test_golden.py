@@ -16,6 +16,7 @@ rather than the outputs themselves; on a mismatch the new output is written to
 a temporary folder to compare against one made by the older build.
 """
 import hashlib
+import json
 import os
 import shutil
 import sys
@@ -55,18 +56,16 @@ BUNDLED = [
 ]
 
 # Run from inside the corpus so that its paths are relative (the same on every
-# machine). malformed/ is left out: compile crashes and time-outs depend on the
-# machine's load, and tests/cli/test_malformed_corpus.py covers it.
+# machine), on the files it had when the goldens were made (corpus.files): a
+# shader added to ../shared later does not change them. malformed/ is left out:
+# compile crashes and time-outs depend on the machine's load, and
+# tests/cli/test_malformed_corpus.py covers it.
 CORPUS_RUNS = [
-    ("corpus.analyze.txt", ["analyze", ".", "--exclude", "malformed", *COMMON]),
-    ("corpus.analyze.json", ["analyze", ".", "--exclude", "malformed", "--format", "json",
-                             *COMMON]),
-    ("corpus.lint.txt", ["lint", ".", "--exclude", "malformed", "--fail-on", "never", "--color",
-                         "never", *COMMON]),
-    ("corpus.lint.json", ["lint", ".", "--exclude", "malformed", "--format", "json",
-                          "--fail-on", "never", *COMMON]),
-    ("corpus.lint.sarif", ["lint", ".", "--exclude", "malformed", "--format", "sarif",
-                           "--fail-on", "never", *COMMON]),
+    ("corpus.analyze.txt", ["analyze", *COMMON]),
+    ("corpus.analyze.json", ["analyze", "--format", "json", *COMMON]),
+    ("corpus.lint.txt", ["lint", "--fail-on", "never", "--color", "never", *COMMON]),
+    ("corpus.lint.json", ["lint", "--format", "json", "--fail-on", "never", *COMMON]),
+    ("corpus.lint.sarif", ["lint", "--format", "sarif", "--fail-on", "never", *COMMON]),
 ]
 
 
@@ -157,10 +156,31 @@ def check_html():
     compare_golden(os.path.join(GOLDEN, "shaders.lint.html"), data, "tierlint html")
 
 
+def corpus_files():
+    """The corpus files the goldens cover: as tierlint walks the corpus when
+    updating (its own choice of shader files), else the recorded list."""
+    list_file = os.path.join(GOLDEN, "corpus.files")
+    if UPDATE:
+        rc, out, err = run("analyze", ".", "--exclude", "malformed", "--format", "json", *COMMON,
+                           cwd=CORPUS)
+        files = []
+        for entry in json.loads(out)["inputs"]:
+            if entry["file"] not in files:
+                files.append(entry["file"])
+        write(list_file, ("\n".join(files) + "\n").encode())
+        return files
+    files = [line.rstrip("\n") for line in open(list_file) if line.strip()]
+    missing = [f for f in files if not os.path.exists(os.path.join(CORPUS, f))]
+    check(not missing, f"{len(missing)} corpus file(s) of tests/golden/corpus.files are gone "
+          f"from {CORPUS} (e.g. {missing[:3]}): regenerate the goldens")
+    return [f for f in files if f not in missing]
+
+
 def check_corpus():
     if not os.path.isdir(CORPUS):
         print(f"note: {CORPUS} is absent; the corpus goldens are skipped")
         return
+    files = corpus_files()
     digest_file = os.path.join(GOLDEN, "corpus.expected.sha256")
     lines = []
     actual_dir = temp_dir()
@@ -170,18 +190,18 @@ def check_corpus():
             digest, name = line.split()
             expected[name] = digest
     for name, args in CORPUS_RUNS:
-        rc, data = output_of(args, CORPUS)
-        check(rc in (0, 2), f"tierlint {' '.join(args)} in the corpus: exit {rc}")
+        rc, data = output_of([*args, *files], CORPUS)
+        shown = f"tierlint {' '.join(args)} FILES (tests/golden/corpus.files, in {CORPUS})"
+        check(rc in (0, 2), f"{shown}: exit {rc}")
         digest = hashlib.sha256(data).hexdigest()
         lines.append(f"{digest}  {name}\n")
         if UPDATE:
             continue
         if expected.get(name) != digest:
             write(os.path.join(actual_dir, name), data)
-            check(False, f"{name} (tierlint {' '.join(args)}, in {CORPUS}) changed: sha256 "
-                  f"{digest}, expected {expected.get(name)}; the new output is "
-                  f"{os.path.join(actual_dir, name)}: compare it with the same run of the "
-                  "previous build")
+            check(False, f"{name} ({shown}) changed: sha256 {digest}, expected "
+                  f"{expected.get(name)}; the new output is {os.path.join(actual_dir, name)}: "
+                  "compare it with the same run of the previous build")
     if UPDATE:
         write(digest_file, "".join(lines).encode())
     if not os.listdir(actual_dir):  # kept only when it holds an output to look at
