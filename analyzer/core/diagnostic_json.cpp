@@ -27,4 +27,10 @@ Diagnostic DiagnosticFromJson(const Json& d) {
   return diagnostic;
 }
 
+Json DiagnosticsJson(const std::vector<Diagnostic>& diagnostics) {
+  Json out = Json::array();
+  for (const Diagnostic& d : diagnostics) out.push_back(DiagnosticToJson(d));
+  return out;
+}
+
 }  // namespace tierlint

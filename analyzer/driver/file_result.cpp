@@ -31,12 +31,6 @@ TierBudget BudgetFor(const ModelSet& models, Tier tier, const LintConfig& config
 
 }  // namespace
 
-Json DiagnosticsJson(const std::vector<Diagnostic>& diagnostics) {
-  Json out = Json::array();
-  for (const Diagnostic& d : diagnostics) out.push_back(DiagnosticToJson(d));
-  return out;
-}
-
 Json FileResultToJson(const FileResult& r) {
   Json j;
   j["entries"] = r.entries;

@@ -40,6 +40,4 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
 Json FileResultToJson(const FileResult& result);
 FileResult FileResultFromJson(const Json& json);
 
-Json DiagnosticsJson(const std::vector<Diagnostic>& diagnostics);
-
 }  // namespace tierlint

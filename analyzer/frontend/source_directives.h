@@ -7,7 +7,8 @@
 // What a comment is: `//` to the end of its line, `/*` to the next `*/` (or the
 // end of the source; `/*/` does not close itself). A `//` inside a block
 // comment and a `/*` inside a line comment open nothing. GLSL has no string or
-// character literals, so there is no other context to skip. A backslash at the
+// character literals, so there is no other context to skip (an HLSL string
+// holding `//` or `/*`, rare outside annotations, is read as a comment). A backslash at the
 // end of a line comment does not continue it onto the next line.
 #pragma once
 
