@@ -14,6 +14,7 @@
 
 #include "calibration/json_report.h"
 #include "calibration/text_report.h"
+#include "core/paths.h"
 #include "driver/cache.h"
 #include "driver/exit_status.h"
 #include "driver/output_file.h"
@@ -28,11 +29,6 @@
 
 namespace tierlint {
 namespace {
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 bool WriteOutput(const std::string& path, const std::string& text) {
   std::string error;
@@ -219,7 +215,7 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
     if (baseline) {
       findings_baseline = baseline.value();
       args.baseline.clear();
-    } else if (EndsWith(args.baseline, ".json")) {
+    } else if (PathEndsWith(args.baseline, ".json")) {
       std::cerr << baseline.error() << "\n";
       return kExitBadInput;
     } else if (lint.format != "json") {

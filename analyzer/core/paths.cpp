@@ -13,4 +13,9 @@ std::string ReportPath(const fs::path& path) {
   return absolute.string();
 }
 
+bool PathEndsWith(const std::string& path, const std::string& suffix) {
+  return path.size() >= suffix.size() &&
+         path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 }  // namespace tierlint

@@ -12,4 +12,8 @@ namespace tierlint {
 // argument. Paths outside the working folder stay absolute.
 std::string ReportPath(const std::filesystem::path& path);
 
+// Whether the path's text ends with `suffix` (".json"); unlike
+// path::extension(), a file named just ".json" counts.
+bool PathEndsWith(const std::string& path, const std::string& suffix);
+
 }  // namespace tierlint

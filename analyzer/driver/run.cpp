@@ -93,9 +93,11 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
 RunResult Run(const RunOptions& options, const ModelSet& models,
               const std::vector<const GpuModel*>& selected) {
   RunResult result;
-  const ResolvedInputs resolved =
-      options.inputs ? *options.inputs
-                     : ResolveInputs(options.paths, options.excludes, options.config);
+  // The caller's resolution when it made one (driver/run_plan.cpp), else ours.
+  std::optional<ResolvedInputs> resolved_here;
+  if (!options.inputs)
+    resolved_here = ResolveInputs(options.paths, options.excludes, options.config);
+  const ResolvedInputs& resolved = options.inputs ? *options.inputs : *resolved_here;
   const std::vector<std::string>& files = resolved.files;
   result.diagnostics = resolved.diagnostics;
   result.bad_input = HasErrors(result.diagnostics);
@@ -120,11 +122,15 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
       baseline_scores.push_back(ScoreOnModel(*baseline.analysis, *m, models.budget(m->tier)));
   }
 
+  // Each distinct config rendered once; per file, for its cache key.
+  std::vector<std::string> distinct_config_text;
+  for (const LintConfig& config : resolved.configs)
+    distinct_config_text.push_back(ConfigToJson(config).dump());
   std::vector<const LintConfig*> file_configs(files.size());
   std::vector<std::string> config_text(files.size());
   for (size_t i = 0; i < files.size(); ++i) {
     file_configs[i] = &resolved.configs[resolved.config_of_file[i]];
-    config_text[i] = ConfigToJson(*file_configs[i]).dump();
+    config_text[i] = distinct_config_text[resolved.config_of_file[i]];
   }
   for (const auto& [path, error] : resolved.config_errors) {
     result.diagnostics.push_back(DiagnosticFromError(path, error));

@@ -2,16 +2,12 @@
 
 #include <thread>
 
+#include "core/paths.h"
 #include "driver/model_selection.h"
 #include "reports/report_tools.h"
 
 namespace tierlint {
 namespace {
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 // "a, b": the spaces after commas are not part of the ids.
 std::vector<std::string> TrimmedIds(const std::vector<std::string>& ids) {
@@ -79,7 +75,7 @@ Result<std::unique_ptr<RunPlan>> PlanRun(const RunRequest& request) {
   o.max_variants = request.max_variants;
   o.lint = request.lint;
   const std::string& baseline = request.baseline_file;
-  if (!baseline.empty() && (EndsWith(baseline, ".json") || ReadReport(baseline))) {
+  if (!baseline.empty() && (PathEndsWith(baseline, ".json") || ReadReport(baseline))) {
     // A report has many shaders and none of them is "the" 100%: say so before
     // any work, rather than failing on it as a shader after the table.
     return Error{baseline + ": error: --baseline here is the shader that costs 100%; this " +
