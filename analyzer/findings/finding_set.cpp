@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "core/file_io.h"
 #include "core/hash.h"
 #include "findings/fingerprint.h"
 
@@ -196,6 +197,12 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
   // two findings with the same context; the later ones get their occurrence
   // number in the hash, like SARIF's primaryLocationLineHash "hash:N".
   std::map<std::string, int> fingerprint_uses;
+  std::map<std::string, std::vector<std::string>> file_lines;  // each file read once
+  auto lines_of = [&](const std::string& file) -> const std::vector<std::string>& {
+    auto it = file_lines.find(file);
+    if (it == file_lines.end()) it = file_lines.emplace(file, ReadLines(file)).first;
+    return it->second;
+  };
   for (const Merged* m : order) {
     const Finding& f = m->first;
     std::vector<std::string> models = m->models, variants = m->variants, inputs = m->inputs;
@@ -280,8 +287,8 @@ Json FindingSet::ToJson(const std::vector<std::string>& model_order) const {
         if (m->data.count(model)) data[model] = m->data.at(model);
     }
     j["data"] = data;
-    std::string fingerprint =
-        FindingFingerprint(f.rule, f.location.file, f.location.line, f.message);
+    std::string fingerprint = FindingFingerprint(f.rule, f.location.file, lines_of(f.location.file),
+                                                 f.location.line, f.message);
     if (const int earlier = fingerprint_uses[fingerprint]++; earlier > 0)
       fingerprint = HashHex(fingerprint + ":" + std::to_string(earlier + 1));
     j["fingerprint"] = fingerprint;

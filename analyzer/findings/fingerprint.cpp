@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/file_io.h"
 #include "core/hash.h"
 
 namespace tierlint {
-std::string FindingFingerprint(const std::string& rule, const std::string& file, int line,
+
+std::string FindingFingerprint(const std::string& rule, const std::string& file,
+                               const std::vector<std::string>& lines, int line,
                                const std::string& message) {
-  const std::vector<std::string> lines = ReadLines(file);
   std::string context = rule + "\n" + file + "\n" + message + "\n";
   for (int l = line - 1; l <= line + 1; ++l) {
     if (l < 1 || l > static_cast<int>(lines.size())) continue;

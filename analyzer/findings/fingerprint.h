@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace tierlint {
 
@@ -9,7 +10,10 @@ namespace tierlint {
 // rule, the file, the message and the text of the line and its neighbours (not
 // the line number), so unrelated edits above it do not change it, and two
 // findings of one rule at one place (fetch-bound here, math-bound there) differ.
-std::string FindingFingerprint(const std::string& rule, const std::string& file, int line,
+// `lines`: the file's lines (core/file_io.h ReadLines), read once per file by
+// the caller however many findings it has.
+std::string FindingFingerprint(const std::string& rule, const std::string& file,
+                               const std::vector<std::string>& lines, int line,
                                const std::string& message);
 
 }  // namespace tierlint
