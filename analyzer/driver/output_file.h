@@ -1,6 +1,9 @@
 // Writing a report where the user said: stdout for "" or "-", else a file that
 // is never left half-written (a temporary file renamed into place, removed if
-// SIGINT/SIGTERM arrives meanwhile).
+// SIGINT/SIGTERM arrives meanwhile) — when the path is a regular file or new.
+// Anything else is written through and never replaced: a device (`-o
+// /dev/null`), a FIFO, a terminal; a symlink stays a link and its target gets
+// the report (renamed over atomically when the target is a regular file).
 #pragma once
 
 #include <string>
