@@ -5,6 +5,7 @@
 #include <cstring>
 #include <optional>
 
+#include "core/nearest_name.h"
 #include "frontend/source_directives.h"
 
 namespace tierlint {
@@ -26,22 +27,6 @@ std::vector<std::pair<std::string, size_t>> SplitRules(const std::string& text) 
     start = end + 1;
   }
   return out;
-}
-
-// Levenshtein distance, for "did you mean" on a misspelled rule id.
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
 }
 
 // The suppression keywords, in the order they are tried: "disable" is a prefix
@@ -94,16 +79,9 @@ std::optional<Suppression> SuppressionFrom(const SourceDirective& directive,
 }  // namespace
 
 std::string NearestRuleId(const std::string& name) {
-  std::string best;
-  size_t best_distance = std::max<size_t>(2, name.size() / 3) + 1;
-  for (const Rule& rule : AllRules()) {
-    const size_t d = EditDistance(name, rule.info.id);
-    if (d < best_distance) {
-      best_distance = d;
-      best = rule.info.id;
-    }
-  }
-  return best;
+  std::vector<std::string> ids;
+  for (const Rule& rule : AllRules()) ids.push_back(rule.info.id);
+  return NearestName(name, ids);
 }
 
 bool Suppression::Covers(const Finding& f) const {
