@@ -33,5 +33,5 @@ target_link_libraries(tierlint_lib PUBLIC
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glslang::HLSL
   SPIRV-Tools-opt SPIRV-Tools-static nlohmann_json::nlohmann_json valijson xxhash)
 
-add_executable(tierlint cli/main.cpp cli/commands.cpp)
+add_executable(tierlint cli/main.cpp cli/commands.cpp cli/usage_errors.cpp)
 target_link_libraries(tierlint PRIVATE tierlint_lib CLI11::CLI11)

@@ -78,7 +78,18 @@ bool ToRequest(const CommonArgs& args, bool lint, RunRequest* out) {
   r.variant_axes = args.variants;
   r.max_variants = args.max_variants;
   r.lint = lint;
-  r.jobs = args.jobs;
+  if (args.jobs < 0) {
+    std::cerr << "tierlint: error: -j/--jobs wants a number of worker threads (0: the machine's "
+                 "cores), not "
+              << args.jobs << "\n";
+    return false;
+  }
+  r.jobs = static_cast<size_t>(args.jobs);
+  if (!(args.timeout > 0)) {  // NaN too
+    std::cerr << "tierlint: error: --timeout wants a positive number of seconds, not "
+              << args.timeout << "\n";
+    return false;
+  }
   r.timeout_seconds = args.timeout;
   r.cache_dir =
       args.no_cache ? "" : (args.cache_dir.empty() ? ResultCache::DefaultDir() : args.cache_dir);
@@ -167,6 +178,10 @@ bool UseColor(const std::string& mode) {
   if (mode == "never") return false;
   const char* no_color = std::getenv("NO_COLOR");
   if (no_color && *no_color) return false;
+  // A terminal that says it has no escape sequences (Emacs' shell, some CI
+  // logs) would show them as text.
+  const char* term = std::getenv("TERM");
+  if (term && std::string(term) == "dumb") return false;
   return isatty(fileno(stdout)) != 0;
 }
 

@@ -31,7 +31,7 @@ struct CommonArgs {
   size_t max_variants = 256;
   uint64_t max_macro_expansion = 262144;
   std::string config;
-  size_t jobs = 0;      // 0 = the machine's cores
+  long long jobs = 0;   // 0 = the machine's cores; signed, so that -j -3 is refused
   double timeout = 20;  // seconds one input may spend in the compiler
   std::string cache_dir;
   bool no_cache = false;

@@ -3,10 +3,12 @@
 // beyond what the library tells it.
 #include <CLI/CLI.hpp>
 
+#include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/usage_errors.h"
 #include "driver/exit_status.h"
 #include "driver/interrupt.h"
 
@@ -40,9 +42,10 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_option("--models", args->models_dir, "Folder of extra or overriding model files");
   cmd->add_option("--baseline", args->baseline, "Shader that costs 100% (the seed's table)");
   cmd->add_option("--max-file-size", args->max_file_size, "Largest input in bytes");
+  // --timeout and -j are checked with the other values (ToRequest), in words:
+  // CLI11's range check would spell DBL_MAX out.
   cmd->add_option("--timeout", args->timeout,
-                  "Seconds one input may spend compiling before it is stopped (default 20)")
-      ->check(CLI::PositiveNumber);
+                  "Seconds one input may spend compiling before it is stopped (default 20)");
   OneValueEach(cmd->add_option("--variant", args->variants,
                                "A variant axis: 'A,B' (_ = no keyword); repeatable"));
   cmd->add_option("--max-variants", args->max_variants, "Most variants per file (default 256)");
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   CLI::App app{"tierlint: shader cost analyzer and tier-budget linter for mobile GPUs"};
   app.set_version_flag("--version", TIERLINT_VERSION);
   app.require_subcommand(1);
+  app.failure_message(UsageErrorMessage);  // before the subcommands: they copy it
 
   CommonArgs analyze;
   std::string analyze_format = "text", analyze_output;
@@ -240,7 +244,13 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     bool names_command = false;
     for (const CLI::App* sub : app.get_subcommands({}))
       for (size_t i = 1; i < arguments.size(); ++i) names_command |= sub->check_name(arguments[i]);
-    if (!names_command) arguments.insert(arguments.begin() + 1, "lint");
+    if (!names_command) {
+      if (auto error = UnknownCommandError(app, arguments[1])) {
+        std::cerr << *error << "\n";
+        return kExitBadInput;
+      }
+      arguments.insert(arguments.begin() + 1, "lint");
+    }
   }
   std::vector<const char*> raw;
   for (const std::string& a : arguments) raw.push_back(a.c_str());
