@@ -200,15 +200,26 @@ int RunAnalyze(const CommonArgs& args, const std::string& format, const std::str
   return run->result.bad_input ? kExitBadInput : kExitOk;
 }
 
-// One JSON file per GPU model (every variant scored on it) plus index.json.
+// One JSON file per GPU model (every variant scored on it, its findings there)
+// plus index.json; linted, so that each model's file has its findings.
 int RunReport(const CommonArgs& args, const std::string& out_dir) {
-  auto run = PlanAndRun(args, /*lint=*/false);
-  if (!run || !CreateFolder(out_dir)) return kExitBadInput;
-  for (const ReportFile& file : PerModelReports(run->result.report))
-    if (!WriteOutput(out_dir + "/" + file.name, file.text)) return kExitBadInput;
-  // Said even with --quiet: the folder is made where the user may not expect it.
+  auto run = PlanAndRun(args, /*lint=*/true);
+  if (!run) return kExitBadInput;
+  auto written = WriteReportFolder(out_dir, PerModelReports(run->result.report));
+  if (!written) {
+    std::cerr << written.error() << "\n";
+    return kExitBadInput;
+  }
+  // Said even with --quiet: the folder is made where the user may not expect it,
+  // and files in it are removed.
   std::cerr << "tierlint: wrote " << run->result.report["models"].size()
             << " model reports and index.json to " << out_dir << "/\n";
+  if (!written->removed.empty()) {
+    std::cerr << "tierlint: removed " << written->removed.size()
+              << " stale model report(s) an earlier run wrote there:";
+    for (const std::string& name : written->removed) std::cerr << " " << name;
+    std::cerr << "\n";
+  }
   return run->result.bad_input ? kExitBadInput : kExitOk;
 }
 

@@ -59,9 +59,23 @@ def temp_dir():
     return tempfile.mkdtemp(prefix="tierlint_test_")
 
 
-def validator(schema_path):
+def validator(schema_path, also=()):
+    """A validator for the schema; `also`: the schema files its $refs name by $id."""
     import jsonschema
     with open(schema_path) as f:
         schema = json.load(f)
     cls = jsonschema.validators.validator_for(schema)
-    return cls(schema)
+    if not also:
+        return cls(schema)
+    others = []
+    for path in also:
+        with open(path) as f:
+            others.append(json.load(f))
+    try:  # jsonschema >= 4.18
+        from referencing import Registry, Resource
+        registry = Registry().with_resources(
+            (s["$id"], Resource.from_contents(s)) for s in [schema, *others])
+        return cls(schema, registry=registry)
+    except ImportError:  # Debian 12's 4.10
+        store = {s["$id"]: s for s in [schema, *others]}
+        return cls(schema, resolver=jsonschema.RefResolver.from_schema(schema, store=store))
