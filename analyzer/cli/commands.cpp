@@ -382,11 +382,13 @@ int RunDiff(const std::string& old_path, const std::string& new_path, const std:
       std::cerr << r->error() << "\n";
       return kExitBadInput;
     }
-  ReportDiff diff = DiffReports(*old_report, *new_report);
+  DiffOptions options;
+  options.fail_above = fail_above;
+  ReportDiff diff = DiffReports(*old_report, *new_report, options);
   WriteOutput("", format == "json"
                       ? diff.json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"
                       : diff.text);
-  return fail_above >= 0 && diff.worst_increase_percent > fail_above ? 1 : kExitOk;
+  return diff.regressed > 0 ? 1 : kExitOk;
 }
 
 int RunModels(const std::string& models_dir, const std::string& format) {

@@ -179,7 +179,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   diff_cmd->add_option("--format", diff_format, "text or json")
       ->check(CLI::IsMember({"text", "json"}));
   diff_cmd->add_option("--fail-above", diff_fail_above,
-                       "Exit 1 when a cost grows by more than PCT percent");
+                       "Exit 1 when a cost grows by more than PCT percent, a new shader is "
+                       "over a tier budget or a shader fails now (rows marked !)");
 
   std::string html_report_path, html_output, html_source_root;
   CLI::App* html_cmd = app.add_subcommand(

@@ -36,15 +36,33 @@ struct MergeOptions {
 Result<Json> MergeReports(const std::vector<Json>& shards, const std::vector<std::string>& names,
                           const MergeOptions& options, std::vector<std::string>* warnings);
 
-struct ReportDiff {  // NOLINT(bugprone-exception-escape): nlohmann::json members
-  Json json;         // {"changes": [...], "added": [...], "removed": [...]}
-  std::string text;  // one line per change
-  double worst_increase_percent = 0;
+struct DiffOptions {
+  // `--fail-above PCT`: a cost that grows by more than PCT percent is a
+  // regression; so are a shader new in the later report (or compiling only
+  // there) over a model's tier budget and a shader that compiled before and
+  // fails now. Negative: no threshold (nothing is a regression).
+  double fail_above = -1;
 };
-ReportDiff DiffReports(const Json& old_report, const Json& new_report);
 
-// Drops the findings whose (rule, file, fingerprint) the baseline report has.
-// Returns how many were dropped.
+struct ReportDiff {  // NOLINT(bugprone-exception-escape): nlohmann::json members
+  // {"changes": [...], "added": [...], "removed": [...], "new_over_budget":
+  // [...], "failing_now": [...], "models_only_in_old": [...],
+  // "models_only_in_new": [...], "regressed": N, ...}
+  Json json;
+  // The models only one report has, one line per change (those over the
+  // threshold marked), the added and removed shaders, then a closing line.
+  std::string text;
+  double worst_increase_percent = 0;
+  size_t regressed = 0;  // with a threshold: the regressions, as DiffOptions says
+};
+// Per input (file and variant) and model both reports have: the change in
+// longest-path cycles and peak registers.
+ReportDiff DiffReports(const Json& old_report, const Json& new_report,
+                       const DiffOptions& options = {});
+
+// Drops the findings whose (rule, file, fingerprint) the baseline report has
+// on every model they fire on; one that fires on more models now keeps only
+// those (its notes and numbers for them only). Returns how many were dropped.
 size_t FilterBaselineFindings(Json* report, const Json& baseline);
 
 }  // namespace tierlint
