@@ -11,6 +11,7 @@
 
 #include "analyses/op_table.h"
 #include "frontend/shader_source.h"
+#include "ir/source_lines.h"
 
 namespace tierlint {
 namespace {
@@ -88,21 +89,12 @@ Fp16Hazards::Fp16Hazards(const ir::Module& module, const ir::Function& function,
       for (size_t i = 0; i < instruction.operands.size(); ++i)
         if (module_.def(instruction.operands[i]))
           uses_[instruction.operands[i]].push_back({&instruction, i});
-  for (const ir::Block& block : function.blocks) {
-    const auto& instructions = block.instructions;
-    // Instructions after OpNoLine (spirv-opt's negations) take the line of the
-    // previous instruction with one, else of the next.
-    std::vector<ir::SourceLine> lines(instructions.size());
-    ir::SourceLine last;
-    for (size_t i = 0; i < instructions.size(); ++i) {
-      if (instructions[i].line.line) last = instructions[i].line;
-      lines[i] = last;
-    }
-    last = {};
-    for (size_t i = instructions.size(); i-- > 0;) {
-      if (instructions[i].line.line) last = instructions[i].line;
-      if (!lines[i].line) lines[i] = last;
-    }
+  // Instructions after OpNoLine (spirv-opt's negations) take the line
+  // ir/source_lines.h gives them, as in the op counts.
+  const std::vector<std::vector<ir::SourceLine>> attributed = ir::AttributedLines(function);
+  for (size_t b = 0; b < function.blocks.size(); ++b) {
+    const auto& instructions = function.blocks[b].instructions;
+    const std::vector<ir::SourceLine>& lines = attributed[b];
     for (size_t i = 0; i < instructions.size(); ++i) {
       const ir::Instruction& instruction = instructions[i];
       if (!instruction.result) continue;

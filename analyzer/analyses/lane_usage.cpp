@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "analyses/op_table.h"
+#include "ir/source_lines.h"
 
 namespace tierlint {
 namespace {
@@ -49,8 +50,12 @@ LaneUsage::LaneUsage(const ir::Module& module, const ir::Function& function)
   if (changed_)  // no fixed point (fuzzed input): claim no waste
     for (auto& [id, mask] : demand_) mask = AllOf(id);
 
+  // Wasted lanes count on the lines the op counts put the work on.
+  const std::vector<std::vector<ir::SourceLine>> lines = ir::AttributedLines(function);
   for (uint32_t b = 0; b < function.blocks.size(); ++b) {
-    for (const ir::Instruction& instruction : function.blocks[b].instructions) {
+    for (size_t i = 0; i < function.blocks[b].instructions.size(); ++i) {
+      const ir::Instruction& instruction = function.blocks[b].instructions[i];
+      const ir::SourceLine& line = lines[b][i];
       if (!instruction.result) continue;
       const OpCostEntry& entry = EntryFor(module_, instruction);
       if (entry.category != OpCategory::kArithmetic) continue;
@@ -65,7 +70,7 @@ LaneUsage::LaneUsage(const ir::Module& module, const ir::Function& function)
       lane.ext_opcode = instruction.ext_opcode;
       lane.name = entry.name;
       lane.block = b;
-      lane.line = instruction.line;
+      lane.line = line;
       lane.computed = n;
       lane.used_mask = DemandedMask(instruction.result) & LowBits(n);
       lane.used = PopCount(lane.used_mask);
@@ -75,9 +80,11 @@ LaneUsage::LaneUsage(const ir::Module& module, const ir::Function& function)
       t.used = lane.used;
       t.wasted = lane.wasted();
       totals_ += t;
-      auto file = module_.strings.find(instruction.line.file);
-      lines_[LineKey{file == module_.strings.end() ? std::string() : file->second,
-                     instruction.line.line}] += t;
+      if (ir::HasLine(line)) {
+        auto file = module_.strings.find(line.file);
+        lines_[LineKey{file == module_.strings.end() ? std::string() : file->second, line.line}] +=
+            t;
+      }
       instructions_.push_back(lane);
     }
   }

@@ -1,6 +1,7 @@
 #include "analyses/op_counts.h"
 
 #include "analyses/lane_usage.h"
+#include "ir/source_lines.h"
 
 #include <algorithm>
 #include <cmath>
@@ -123,9 +124,10 @@ OpCounts::OpCounts(const ir::Module& module, const ir::Function& function, const
       for (uint32_t operand : instruction.operands) uses_[operand].push_back(&instruction);
     }
   }
+  const std::vector<std::vector<ir::SourceLine>> lines = ir::AttributedLines(function);
   for (uint32_t b = 0; b < function.blocks.size(); ++b)
-    for (const ir::Instruction& instruction : function.blocks[b].instructions)
-      CountInstruction(instruction, b);
+    for (size_t i = 0; i < function.blocks[b].instructions.size(); ++i)
+      CountInstruction(function.blocks[b].instructions[i], lines[b][i], b);
 }
 
 std::string OpCounts::FileName(ir::Id file) const {
@@ -466,23 +468,26 @@ TextureFetch OpCounts::AnalyzeFetch(const ir::Instruction& instruction, uint32_t
   return fetch;
 }
 
-void OpCounts::CountInstruction(const ir::Instruction& instruction, uint32_t block) {
+void OpCounts::CountInstruction(const ir::Instruction& instruction, const ir::SourceLine& line,
+                                uint32_t block) {
   const OpCostEntry& entry = EntryFor(module_, instruction);
   BlockWork& work = blocks_[block];
-  const LineKey key{FileName(instruction.line.file), instruction.line.line};
+  const LineKey key{FileName(line.file), line.line};
+  const bool has_line = ir::HasLine(line);
   switch (entry.category) {
     case OpCategory::kArithmetic: {
       AluWork alu = ArithmeticWork(instruction, entry);
       if (alu.empty()) return;
       const Precision precision = PrecisionOf(instruction);
       work.alu[precision] += alu;
-      lines_[key].alu[precision] += alu;
+      if (has_line) lines_[key].alu[precision] += alu;
       return;
     }
     case OpCategory::kTexture: {
       fetches_.push_back(AnalyzeFetch(instruction, block));
+      fetches_.back().line = line;
       work.fetches.push_back(static_cast<uint32_t>(fetches_.size() - 1));
-      lines_[key].tex += 1;
+      if (has_line) lines_[key].tex += 1;
       return;
     }
     case OpCategory::kLoad: {

@@ -101,6 +101,10 @@ class OpCounts {
 
   const std::vector<BlockWork>& blocks() const { return blocks_; }
   const std::vector<TextureFetch>& fetches() const { return fetches_; }
+  // Per source line, the work of the instructions on it; an instruction with
+  // no line of its own counts on the nearest one (before it in its block, else
+  // after, else the block before's, else the function's first), so no entry
+  // has line 0. Only a function with no line at all has no entry.
   const std::map<LineKey, LineCounts>& lines() const { return lines_; }
 
   // Sums the block work with a multiplicity per block (a path, or 1 for all code).
@@ -110,7 +114,9 @@ class OpCounts {
   std::vector<double> NeutralWeights() const;
 
  private:
-  void CountInstruction(const ir::Instruction& instruction, uint32_t block);
+  // `line`: the source line its work counts on (AttributedLines in the .cpp).
+  void CountInstruction(const ir::Instruction& instruction, const ir::SourceLine& line,
+                        uint32_t block);
   Precision PrecisionOf(const ir::Instruction& instruction) const;
   AluWork ArithmeticWork(const ir::Instruction& instruction, const OpCostEntry& entry) const;
   // The work of the instruction computing `result_n` components of its result.

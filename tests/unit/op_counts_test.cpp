@@ -305,5 +305,40 @@ TEST(Lines, OperationsAreAttributedToTheirSourceLines) {
   EXPECT_EQ(tex, input.analysis->profile().total.tex_total);
 }
 
+// raylib's audio/fft.fs: spirv-opt flattens `if (y < amplitude) color = BLACK;`
+// into a select it emits without an OpLine. Its four components count on the
+// if's line (the code of its condition precedes it), and no work is on line 0.
+TEST(Lines, OpsWithoutAnOpLineCountOnTheNearestLine) {
+  auto input = AnalyzeOk(
+      "#version 100\nprecision mediump float;\nvarying vec2 uv;\nuniform sampler2D t;\n"
+      "const vec4 BLACK = vec4(0.0, 0.0, 0.0, 1.0);\n"
+      "void main() {\n"                              // line 6
+      "  vec4 color = vec4(1.0);\n"                  // line 7
+      "  if (uv.x < 0.5) {\n"                        // line 8
+      "    float amplitude = texture2D(t, uv).r;\n"  // line 9
+      "    if (uv.y < amplitude) color = BLACK;\n"   // line 10
+      "  }\n"
+      "  gl_FragColor = color;\n"  // line 12
+      "}\n");
+  const auto& lines = input.analysis->op_counts().lines();
+  double simple = 0, tex = 0;
+  for (const auto& [key, counts] : lines) {
+    EXPECT_NE(key.line, 0u) << counts.alu.Sum().simple << " simple ops on line 0";
+    EXPECT_FALSE(key.file.empty());
+    simple += counts.alu.Sum().simple;
+    tex += counts.tex;
+  }
+  auto at = [&](uint32_t line) {
+    for (const auto& [key, counts] : lines)
+      if (key.line == line) return counts;
+    return LineCounts{};
+  };
+  // The comparison (1) and the vec4 select of BLACK (4) are line 10's.
+  EXPECT_EQ(at(10).alu.Sum().simple, 5);
+  EXPECT_EQ(at(9).tex, 1);
+  EXPECT_EQ(simple, input.analysis->profile().total.alu.Sum().simple);
+  EXPECT_EQ(tex, input.analysis->profile().total.tex_total);
+}
+
 }  // namespace
 }  // namespace tierlint
