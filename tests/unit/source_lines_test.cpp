@@ -33,43 +33,42 @@ std::vector<std::vector<uint32_t>> LineNumbers(const Function& function) {
   return out;
 }
 
-TEST(AttributedLines, LinedInstructionsKeepTheirLine) {
+using Lines = std::vector<std::vector<uint32_t>>;
+
+// The line numbers AttributedLines gives a function whose blocks have `lines`.
+Lines Attributed(const Lines& lines) {
   Function f;
-  f.blocks = {BlockOfLines({3, 4, 4, 9})};
-  EXPECT_EQ(LineNumbers(f), (std::vector<std::vector<uint32_t>>{{3, 4, 4, 9}}));
+  for (const std::vector<uint32_t>& block : lines) f.blocks.push_back(BlockOfLines(block));
+  return LineNumbers(f);
+}
+
+TEST(AttributedLines, LinedInstructionsKeepTheirLine) {
+  EXPECT_EQ(Attributed({{3, 4, 4, 9}}), (Lines{{3, 4, 4, 9}}));
 }
 
 // spirv-opt's flattened `if (c) x = K;`: the select after OpNoLine, at the end
 // of the block that computes c, counts on c's line.
 TEST(AttributedLines, AfterOpNoLineTheLineBeforeInTheBlock) {
-  Function f;
-  f.blocks = {BlockOfLines({31, 33, 0, 0})};
-  EXPECT_EQ(LineNumbers(f), (std::vector<std::vector<uint32_t>>{{31, 33, 33, 33}}));
+  EXPECT_EQ(Attributed({{31, 33, 0, 0}}), (Lines{{31, 33, 33, 33}}));
 }
 
 // A select or copy at a merge block's head feeds the statement that follows.
 TEST(AttributedLines, AtABlocksHeadTheLineAfterInTheBlock) {
-  Function f;
-  f.blocks = {BlockOfLines({20}), BlockOfLines({0, 0, 36})};
-  EXPECT_EQ(LineNumbers(f), (std::vector<std::vector<uint32_t>>{{20}, {36, 36, 36}}));
+  EXPECT_EQ(Attributed({{20}, {0, 0, 36}}), (Lines{{20}, {36, 36, 36}}));
 }
 
 TEST(AttributedLines, ABlockWithNoLineTakesTheLastLineOfTheBlockBefore) {
-  Function f;
-  f.blocks = {BlockOfLines({20, 22}), BlockOfLines({0, 0}), BlockOfLines({0}), BlockOfLines({25})};
-  EXPECT_EQ(LineNumbers(f), (std::vector<std::vector<uint32_t>>{{20, 22}, {22, 22}, {22}, {25}}));
+  EXPECT_EQ(Attributed({{20, 22}, {0, 0}, {0}, {25}}), (Lines{{20, 22}, {22, 22}, {22}, {25}}));
 }
 
 TEST(AttributedLines, BeforeAnyLineTheFunctionsFirstLine) {
-  Function f;
-  f.blocks = {BlockOfLines({0}), BlockOfLines({0, 18, 19})};
-  EXPECT_EQ(LineNumbers(f), (std::vector<std::vector<uint32_t>>{{18}, {18, 18, 19}}));
+  EXPECT_EQ(Attributed({{0}, {0, 18, 19}}), (Lines{{18}, {18, 18, 19}}));
 }
 
 TEST(AttributedLines, AFunctionWithoutLinesKeepsNone) {
+  EXPECT_EQ(Attributed({{0, 0}, {0}}), (Lines{{0, 0}, {0}}));
   Function f;
-  f.blocks = {BlockOfLines({0, 0}), BlockOfLines({0})};
-  EXPECT_EQ(LineNumbers(f), (std::vector<std::vector<uint32_t>>{{0, 0}, {0}}));
+  f.blocks = {BlockOfLines({0})};
   EXPECT_FALSE(HasLine(AttributedLines(f)[0][0]));
 }
 
