@@ -25,6 +25,7 @@
 #include "reports/html_report.h"
 #include "reports/sarif.h"
 #include "reports/score_json.h"
+#include "reports/source_root.h"
 #include "reports/text_report.h"
 #include "rules/rule.h"
 
@@ -223,12 +224,30 @@ int RunReport(const CommonArgs& args, const std::string& out_dir) {
   return run->result.bad_input ? kExitBadInput : kExitOk;
 }
 
-// `report --format html`: the run linted, as one self-contained DIR/report.html.
-int RunReportHtml(const CommonArgs& args, const std::string& out_dir) {
+// The page of `report` written to `output`, and the warnings about the
+// sources it could not embed; false when it cannot be written.
+bool WriteHtml(const Json& report, const std::string& output, const std::string& source_root) {
+  HtmlOptions options;
+  options.source_root = source_root;
+  std::vector<std::string> warnings;
+  const std::string page = RenderHtml(report, options, &warnings);
+  for (const std::string& warning : warnings) std::cerr << warning << "\n";
+  return WriteOutput(output, page);
+}
+
+// `report --format html`: the run linted, as one self-contained page: FILE
+// with -o (as `html -o`), else DIR/report.html.
+int RunReportHtml(const CommonArgs& args, const ReportHtmlArgs& html) {
   auto run = PlanAndRun(args, /*lint=*/true);
-  if (!run || !CreateFolder(out_dir)) return kExitBadInput;
-  if (!WriteOutput(out_dir + "/report.html", RenderHtml(run->result.report))) return kExitBadInput;
-  std::cerr << "tierlint: wrote " << out_dir << "/report.html\n";
+  if (!run) return kExitBadInput;
+  if (!html.output.empty()) {
+    if (!WriteHtml(run->result.report, html.output, html.source_root)) return kExitBadInput;
+  } else {
+    if (!CreateFolder(html.out_dir) ||
+        !WriteHtml(run->result.report, html.out_dir + "/report.html", html.source_root))
+      return kExitBadInput;
+    std::cerr << "tierlint: wrote " << html.out_dir << "/report.html\n";
+  }
   return run->result.bad_input ? kExitBadInput : kExitOk;
 }
 
@@ -239,12 +258,10 @@ int RunHtml(const std::string& path, const std::string& output, const std::strin
     std::cerr << report.error() << "\n";
     return kExitBadInput;
   }
-  HtmlOptions options;
-  options.source_root = source_root;
-  if (!WriteOutput(output, RenderHtml(*report, options))) return kExitBadInput;
   // The page is written either way (it shows the failed inputs); the status and
   // stderr say what the run said, as `render` does.
   PrintDiagnostics(ReportDiagnostics(*report));
+  if (!WriteHtml(*report, output, source_root)) return kExitBadInput;
   return ReportHasFailures(*report) ? kExitBadInput : kExitOk;
 }
 
@@ -353,7 +370,7 @@ int RunMerge(const std::vector<std::string>& paths, const std::string& output,
 }
 
 int RunRender(const std::string& path, const std::string& format, const std::string& output,
-              const std::string& color) {
+              const std::string& color, const std::string& source_root) {
   auto report = ReadReport(path);
   if (!report) {
     std::cerr << report.error() << "\n";
@@ -367,8 +384,13 @@ int RunRender(const std::string& path, const std::string& format, const std::str
     text = ToSarif(*report).dump(2) + "\n";
   else if (format == "matrix")
     text = RenderMatrix(*report);
-  else
-    text = RenderFindings(*report, UseColor(color));
+  else {
+    SourceRoot sources(source_root);
+    text = RenderFindings(*report, UseColor(color), &sources);
+    for (const std::string& warning :
+         sources.Warnings("their findings are shown without the source line"))
+      std::cerr << warning << "\n";
+  }
   if (!WriteOutput(output, text)) return kExitBadInput;
   return ReportHasFailures(*report) ? kExitBadInput : kExitOk;
 }

@@ -61,10 +61,19 @@ int RunAnalyze(const CommonArgs& args, const std::string& format, const std::str
 // One JSON file per GPU model (every variant scored on it) plus index.json.
 int RunReport(const CommonArgs& args, const std::string& out_dir);
 
-// `report --format html`: the run linted, as one self-contained DIR/report.html.
-int RunReportHtml(const CommonArgs& args, const std::string& out_dir);
+struct ReportHtmlArgs {
+  std::string out_dir;      // --out: DIR/report.html
+  std::string output;       // -o FILE: instead of --out, as `html -o`
+  std::string source_root;  // --source-root ("" = the working directory)
+};
 
-// `html REPORT.json`: the HTML report of a saved JSON report (e.g. a CI artifact).
+// `report --format html`: the run linted, as one self-contained page (-o FILE,
+// else DIR/report.html); warns about the sources it could not embed.
+int RunReportHtml(const CommonArgs& args, const ReportHtmlArgs& html);
+
+// `html REPORT.json`: the HTML report of a saved JSON report (e.g. a CI
+// artifact), its sources read under `source_root` ("" = the working
+// directory); warns about those it could not embed.
 int RunHtml(const std::string& path, const std::string& output, const std::string& source_root);
 
 // `lint`: findings like a compiler's (text), JSON or SARIF; exit 1 when one
@@ -84,9 +93,11 @@ int RunConfigDump(const std::string& config_path, const std::string& for_path);
 int RunMerge(const std::vector<std::string>& paths, const std::string& output,
              const MergeOptions& options);
 
-// `render`: a saved JSON report as text findings, the matrix or SARIF.
+// `render`: a saved JSON report as text findings, the matrix or SARIF; the
+// text's source lines are read under `source_root` ("" = the working
+// directory), with a warning for the files not found there.
 int RunRender(const std::string& path, const std::string& format, const std::string& output,
-              const std::string& color);
+              const std::string& color, const std::string& source_root);
 
 // `diff OLD NEW`: per shader, variant and GPU, the change in cycles and registers.
 int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,

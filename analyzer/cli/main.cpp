@@ -109,6 +109,12 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       ->add_option("--format", report_format,
                    "json (one file per GPU model + index.json) or html (DIR/report.html, linted)")
       ->check(CLI::IsMember({"json", "html"}));
+  ReportHtmlArgs report_html;
+  report_cmd->add_option("-o,--output", report_html.output,
+                         "With --format html: write the page to FILE instead (as html -o)");
+  report_cmd->add_option("--source-root", report_html.source_root,
+                         "With --format html: the folder whose sources the page embeds "
+                         "(default: .)");
 
   std::string models_dir, models_format = "text";
   CLI::App* models_cmd = app.add_subcommand("models", "List the GPU models");
@@ -169,6 +175,10 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   render_cmd->add_option("-o,--output", render_output, "Write to FILE");
   render_cmd->add_option("--color", render_color, "auto, always or never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  std::string render_source_root;
+  render_cmd->add_option("--source-root", render_source_root,
+                         "Folder the report's relative source paths are under, the only one "
+                         "read (default: .)");
 
   std::string diff_old, diff_new, diff_format = "text";
   double diff_fail_above = -1;
@@ -188,7 +198,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   html_cmd->add_option("report", html_report_path, "A JSON report")->required();
   html_cmd->add_option("-o,--output", html_output, "Write the page to FILE (default: stdout)");
   html_cmd->add_option("--source-root", html_source_root,
-                       "Folder the report's relative source paths are under (default: .)");
+                       "Folder the report's relative source paths are under, the only one "
+                       "embedded (default: .)");
 
   CalibrateArgs calibrate;
   CLI::App* calibrate_cmd = app.add_subcommand(
@@ -265,9 +276,24 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     return code == 0 ? 0 : kExitBadInput;
   }
   if (*analyze_cmd) return RunAnalyze(analyze, analyze_format, analyze_output);
-  if (*report_cmd)
-    return report_format == "html" ? RunReportHtml(report, report_out)
-                                   : RunReport(report, report_out);
+  if (*report_cmd) {
+    if (report_format == "html") {
+      if (!report_html.output.empty() && report_cmd->count("--out")) {
+        std::cerr << "tierlint: error: report --format html writes -o FILE or --out "
+                     "DIR/report.html, not both\n";
+        return kExitBadInput;
+      }
+      report_html.out_dir = report_out;
+      return RunReportHtml(report, report_html);
+    }
+    if (!report_html.output.empty() || !report_html.source_root.empty()) {
+      std::cerr << "tierlint: error: report "
+                << (report_html.output.empty() ? "--source-root" : "-o")
+                << " is for --format html; --format json writes a folder (--out DIR)\n";
+      return kExitBadInput;
+    }
+    return RunReport(report, report_out);
+  }
   if (*html_cmd) return RunHtml(html_report_path, html_output, html_source_root);
   if (*compare_cmd) {
     if (compare.baseline.empty()) {
@@ -279,7 +305,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   if (*models_cmd) return RunModels(models_dir, models_format);
   if (*lint_cmd) return RunLint(lint, lint_args);
   if (*merge_cmd) return RunMerge(merge_paths, merge_output, merge_options);
-  if (*render_cmd) return RunRender(render_path, render_format, render_output, render_color);
+  if (*render_cmd)
+    return RunRender(render_path, render_format, render_output, render_color, render_source_root);
   if (*diff_cmd) return RunDiff(diff_old, diff_new, diff_format, diff_fail_above);
   if (*calibrate_cmd) return RunCalibrate(calibrate);
   if (*rules_cmd) return ListRules(rules_format);

@@ -6,15 +6,17 @@
 #include <sstream>
 
 #include "core/file_io.h"
+#include "reports/source_root.h"
 
 namespace tierlint {
 namespace {
 
-std::string LineOf(const std::string& file, int line,
+std::string LineOf(const std::string& file, int line, SourceRoot* sources,
                    std::map<std::string, std::vector<std::string>>* cache) {
   auto it = cache->find(file);
   if (it == cache->end()) {
-    it = cache->emplace(file, ReadLines(file)).first;
+    const std::string path = sources ? sources->Find(file) : file;
+    it = cache->emplace(file, path.empty() ? std::vector<std::string>() : ReadLines(path)).first;
   }
   if (line < 1 || line > static_cast<int>(it->second.size())) return {};
   return it->second[line - 1];
@@ -28,9 +30,9 @@ const char* SeverityColor(const std::string& severity) {
 
 }  // namespace
 
-std::string RenderFindings(const Json& report, bool color) {
+std::string RenderFindings(const Json& report, bool color, SourceRoot* sources) {
   std::ostringstream out;
-  std::map<std::string, std::vector<std::string>> sources;
+  std::map<std::string, std::vector<std::string>> source_lines;
   const char* bold = color ? "\033[1m" : "";
   const char* reset = color ? "\033[0m" : "";
   const char* green = color ? "\033[1;32m" : "";
@@ -47,7 +49,7 @@ std::string RenderFindings(const Json& report, bool color) {
     out << ": " << reset << (color ? SeverityColor(severity) : "") << severity << ":" << reset
         << bold << " " << f.at("message").get<std::string>() << " ["
         << f.at("rule").get<std::string>() << "]" << reset << "\n";
-    const std::string text = LineOf(file, line, &sources);
+    const std::string text = LineOf(file, line, sources, &source_lines);
     if (!text.empty()) {
       out << text << "\n";
       std::string caret;

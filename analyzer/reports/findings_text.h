@@ -9,6 +9,11 @@
 
 namespace tierlint {
 
-std::string RenderFindings(const Json& report, bool color);
+class SourceRoot;  // reports/source_root.h
+
+// `sources`: where the source lines shown under each finding are read from, a
+// saved report's source root (`render`); null for the report of the run just
+// made, whose paths are the files it read.
+std::string RenderFindings(const Json& report, bool color, SourceRoot* sources = nullptr);
 
 }  // namespace tierlint

@@ -11,6 +11,7 @@
 #include "core/file_io.h"
 #include "cost/line_costs.h"
 #include "reports/html/assets.h"
+#include "reports/source_root.h"
 
 namespace tierlint {
 namespace {
@@ -57,7 +58,8 @@ std::string StringAt(const Json& object, const char* key) {
 // mention (so the page's bytes depend only on the report and the files).
 class SourceFiles {
  public:
-  explicit SourceFiles(const HtmlOptions& options) : options_(options) {}
+  explicit SourceFiles(const HtmlOptions& options)
+      : options_(options), root_(options.source_root) {}
 
   size_t Add(const std::string& path) {
     auto [it, inserted] = index_.emplace(path, files_.size());
@@ -66,20 +68,19 @@ class SourceFiles {
   }
 
   Json ToJson() && { return std::move(files_); }
+  const SourceRoot& root() const { return root_; }
 
  private:
-  Json Read(const std::string& path) const {
+  Json Read(const std::string& path) {
     Json file;
     file["path"] = path;
     file["source"] = nullptr;
-    std::vector<fs::path> candidates = {fs::path(path)};
-    if (!options_.source_root.empty() && fs::path(path).is_relative())
-      candidates.push_back(fs::path(options_.source_root) / path);
-    for (const fs::path& candidate : candidates) {
-      std::error_code ec;
-      if (path.empty() || !fs::is_regular_file(candidate, ec)) continue;
-      const auto size = fs::file_size(candidate, ec);
-      if (ec) continue;
+    std::string why;
+    const std::string found = root_.Find(path, &why);
+    std::error_code ec;
+    const auto size = found.empty() ? 0 : fs::file_size(found, ec);
+    if (!found.empty() && !ec) {
+      const fs::path candidate(found);
       if (size > options_.max_source_bytes) {
         file["note"] =
             "not embedded: larger than " + std::to_string(options_.max_source_bytes) + " bytes";
@@ -104,11 +105,12 @@ class SourceFiles {
       file["source"] = lines;
       return file;
     }
-    file["note"] = "source not found at generation time";
+    file["note"] = (found.empty() ? why : "source not readable") + " at generation time";
     return file;
   }
 
   const HtmlOptions& options_;
+  SourceRoot root_;
   std::map<std::string, size_t> index_;
   Json files_ = Json::array();
 };
@@ -368,7 +370,7 @@ std::string EscapeHtml(const std::string& text) {
 
 }  // namespace
 
-Json HtmlData(const Json& report, const HtmlOptions& options) {
+Json HtmlData(const Json& report, const HtmlOptions& options, std::vector<std::string>* warnings) {
   SourceFiles files(options);
   Json data;
   data["schema"] = {{"name", "tierlint-html-data"}, {"version", 1}};
@@ -486,14 +488,17 @@ Json HtmlData(const Json& report, const HtmlOptions& options) {
   data["findings"] = findings;
   data["linted"] = report.contains("findings");
   data["keyword_deltas"] = KeywordDeltas(inputs, models.size());
+  if (warnings)
+    *warnings = files.root().Warnings("the page shows their per-line figures without text");
   data["files"] = std::move(files).ToJson();
   return data;
 }
 
 std::string RenderHtml(const Json& report) { return RenderHtml(report, HtmlOptions()); }
 
-std::string RenderHtml(const Json& report, const HtmlOptions& options) {
-  const Json data = HtmlData(report, options);
+std::string RenderHtml(const Json& report, const HtmlOptions& options,
+                       std::vector<std::string>* warnings) {
+  const Json data = HtmlData(report, options, warnings);
   const std::string version = StringAt(Child(report, "tool"), "version");
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";

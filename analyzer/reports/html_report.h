@@ -13,14 +13,16 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "core/json.h"
 
 namespace tierlint {
 
 struct HtmlOptions {
-  // Where relative source paths of the report are looked up when they do not
-  // resolve from the working directory ("" = the working directory only).
+  // The folder the report's relative source paths are relative to, and the
+  // only tree whose files the page embeds ("" = the working directory); see
+  // reports/source_root.h.
   std::string source_root;
   // Larger source files are not embedded; their per-line table still is.
   size_t max_source_bytes = 4u << 20;
@@ -35,11 +37,15 @@ struct HtmlOptions {
 //   cost/line_costs.h; the sums over the lines plus heat.unattributed equal
 //   gpus[].cycles.total.{alu,tex}.
 // - keyword_deltas: per file with variants, what each keyword costs per model.
-Json HtmlData(const Json& report, const HtmlOptions& options = {});
+// `warnings`, when given, gets the lines to print about the source files not
+// embedded because they are missing or outside the source root.
+Json HtmlData(const Json& report, const HtmlOptions& options = {},
+              std::vector<std::string>* warnings = nullptr);
 
 // The whole page. `report` is what `tierlint lint|analyze --format json` prints.
 std::string RenderHtml(const Json& report);
-std::string RenderHtml(const Json& report, const HtmlOptions& options);
+std::string RenderHtml(const Json& report, const HtmlOptions& options,
+                       std::vector<std::string>* warnings = nullptr);
 
 // The JSON embedded in a page RenderHtml produced (for tests and tools); null
 // when there is none.

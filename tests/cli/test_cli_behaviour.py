@@ -157,8 +157,12 @@ for fmt in ("text", "matrix", "sarif"):
     check(err == run_err, f"render --format {fmt} prints the run's diagnostics:\n{err}\nwanted:\n{run_err}")
 page = os.path.join(tmp, "failed.html")
 rc, _, err = run("html", saved, "-o", page)
-check(rc == 2 and err == run_err and os.path.getsize(page) > 0,
-      f"html of a report with a failed input writes the page, says what failed, exits 2 ({rc})")
+# Then one warning: the shaders in tmp are outside the source root (the working
+# folder), so the page does not embed them (tests/cli/test_source_root.py).
+extra = err[len(run_err):].splitlines() if err.startswith(run_err) else [err]
+check(rc == 2 and err.startswith(run_err) and os.path.getsize(page) > 0 and len(extra) == 1 and
+      "outside the source root" in extra[0] and everywhere in extra[0],
+      f"html of a report with a failed input writes the page, says what failed, exits 2 ({rc}): {extra}")
 clean = os.path.join(tmp, "clean.json")
 run("lint", good, "--format", "json", "--fail-on", "never", "-o", clean, check_rc=0)
 rc, _, err = run("render", clean)

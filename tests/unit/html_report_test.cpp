@@ -19,6 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The report's paths are absolute (the repository is not the working
+// directory of the test): the repository is the source root.
+HtmlOptions SourceRootOptions() {
+  HtmlOptions options;
+  options.source_root = testing::SourceDir();
+  return options;
+}
+
 class HtmlReportTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -32,7 +40,7 @@ class HtmlReportTest : public ::testing::Test {
     options.lint = true;
     options.jobs = 2;
     report_ = new Json(tierlint::Run(options, model_set, *selected).report);
-    html_ = new std::string(RenderHtml(*report_));
+    html_ = new std::string(RenderHtml(*report_, SourceRootOptions()));
     data_ = new Json(ExtractHtmlData(*html_));
   }
   static void TearDownTestSuite() {
@@ -214,7 +222,9 @@ TEST_F(HtmlReportTest, KeywordDeltasArePairedDifferences) {
   EXPECT_TRUE(saw_cube);
 }
 
-TEST_F(HtmlReportTest, IsDeterministic) { EXPECT_EQ(RenderHtml(report()), html()); }
+TEST_F(HtmlReportTest, IsDeterministic) {
+  EXPECT_EQ(RenderHtml(report(), SourceRootOptions()), html());
+}
 
 // A one-input report whose source is `source` (written to disk when not null).
 Json TinyReport(const std::string& path) {
@@ -266,7 +276,9 @@ TEST(HtmlReport, SourceTextCannotEndTheDataBlock) {
   const fs::path path = fs::temp_directory_path() / "tierlint_html_test_script.vert";
   const std::string hostile = "// </script><script>alert(1)</script> <!-- & \"";
   std::ofstream(path) << hostile << "\nvoid main() {}\n";
-  const std::string html = RenderHtml(TinyReport(path.string()));
+  HtmlOptions options;
+  options.source_root = fs::temp_directory_path().string();
+  const std::string html = RenderHtml(TinyReport(path.string()), options);
   fs::remove(path);
   const Json data = ExtractHtmlData(html);
   ASSERT_FALSE(data.is_null());
@@ -288,6 +300,44 @@ TEST(HtmlReport, MissingSourceKeepsThePerLineFigures) {
   EXPECT_DOUBLE_EQ(heat["alu"][1].get<double>(), 2.25);
   EXPECT_DOUBLE_EQ(heat["tex"][0].get<double>(), 1);
   EXPECT_DOUBLE_EQ(heat["tex"][1].get<double>(), 1);
+}
+
+// Only files inside the source root are embedded, whatever the path says: an
+// absolute path outside it, `..` out of it, a symlink inside it pointing out.
+TEST(HtmlReport, EmbedsOnlySourcesUnderTheSourceRoot) {
+  const fs::path base = fs::temp_directory_path() / "tierlint_html_test_confined";
+  fs::remove_all(base);
+  fs::create_directories(base / "root" / "sub");
+  std::ofstream(base / "root" / "sub" / "in.frag") << "void main() {}\n";
+  std::ofstream(base / "secret.txt") << "password\n";
+  fs::create_symlink(base / "secret.txt", base / "root" / "link.frag");
+  HtmlOptions options;
+  options.source_root = (base / "root").string();
+  for (const std::string& path : {(base / "secret.txt").string(), std::string("../secret.txt"),
+                                  std::string("sub/../../secret.txt"), std::string("link.frag")}) {
+    std::vector<std::string> warnings;
+    const std::string html = RenderHtml(TinyReport(path), options, &warnings);
+    const Json data = ExtractHtmlData(html);
+    ASSERT_FALSE(data.is_null()) << path;
+    EXPECT_TRUE(data["files"][0]["source"].is_null()) << path;
+    EXPECT_EQ(data["files"][0]["note"], "not embedded: outside the source root at generation time")
+        << path;
+    EXPECT_EQ(html.find("password"), std::string::npos) << path;
+    ASSERT_EQ(warnings.size(), 1u) << path;
+    EXPECT_NE(warnings[0].find("outside the source root " + options.source_root), std::string::npos)
+        << warnings[0];
+    EXPECT_NE(warnings[0].find(path), std::string::npos) << warnings[0];
+  }
+  std::vector<std::string> warnings;
+  const Json data = ExtractHtmlData(RenderHtml(TinyReport("sub/in.frag"), options, &warnings));
+  EXPECT_TRUE(data["files"][0]["source"].is_array());
+  EXPECT_TRUE(warnings.empty());
+  const Json missing = ExtractHtmlData(RenderHtml(TinyReport("sub/gone.frag"), options, &warnings));
+  EXPECT_EQ(missing["files"][0]["note"],
+            "source not found under the source root at generation time");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("not found under the source root"), std::string::npos) << warnings[0];
+  fs::remove_all(base);
 }
 
 TEST(HtmlReport, SourceRootResolvesRelativePaths) {
