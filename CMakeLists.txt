@@ -39,14 +39,22 @@ find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(valijson CONFIG REQUIRED)
+# libvalijson-dev, or its headers alone, unpacked by scripts/install-deps.sh.
+find_package(valijson CONFIG REQUIRED HINTS ${PROJECT_SOURCE_DIR}/.deps/valijson/usr)
 
 add_subdirectory(analyzer)
 
+# The main job (scripts/demo.sh) needs no GoogleTest; scripts/test.sh installs it
+# and reconfigures, and its ctest refuses to pass with no tests.
 if(TIERLINT_BUILD_TESTS)
-  enable_testing()
-  find_package(GTest CONFIG REQUIRED)
-  add_subdirectory(tests)
+  find_package(GTest CONFIG QUIET)
+  if(GTest_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "GoogleTest not found: the test suite is not built "
+                   "(scripts/install-deps.sh --test installs libgtest-dev)")
+  endif()
 endif()
 if(TIERLINT_BUILD_BENCH)
   add_subdirectory(bench)

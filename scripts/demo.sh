@@ -5,7 +5,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh"
+"$root/scripts/build.sh" tierlint  # only what the job runs: the test suite is test.sh's
 cd "$root"
 tierlint=./build/analyzer/tierlint
 echo "== The seed's comparison: cost as % of the baseline BRDF, every GPU model =="

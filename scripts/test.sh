@@ -5,4 +5,4 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh" --test
 "$root/scripts/build.sh"
 cd "$root/build"
-ctest --output-on-failure --parallel "$(nproc)" "$@"
+ctest --no-tests=error --output-on-failure --parallel "$(nproc)" "$@"

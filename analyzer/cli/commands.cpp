@@ -108,6 +108,7 @@ bool ToRequest(const CommonArgs& args, bool lint, RunRequest* out) {
   if (!args.quiet && isatty(fileno(stderr))) r.progress = ProgressBar();
   r.input.max_file_bytes = args.max_file_size;
   r.input.compile.include_dirs = args.include_dirs;
+  r.input.include_root = args.include_root;
   r.input.compile.entry_point = args.entry;
   r.input.compile.max_macro_expansion = args.max_macro_expansion;
   for (const std::string& d : args.defines) {

@@ -18,6 +18,7 @@ struct CommonArgs {
   std::vector<std::string> excludes;
   std::vector<std::string> defines;
   std::vector<std::string> include_dirs;
+  std::string include_root;
   std::string stage;
   std::vector<std::string> preambles;  // files
   std::string glsl_version;

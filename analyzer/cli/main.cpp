@@ -28,6 +28,10 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   OneValueEach(cmd->add_option("-D,--define", args->defines, "NAME[=VALUE] for every input"));
   OneValueEach(
       cmd->add_option("-I,--include-dir", args->include_dirs, "Folder searched by #include"));
+  cmd->add_option("--include-root", args->include_root,
+                  "Folder #include may read from, besides the shader's folder and the -I "
+                  "folders (default: the shader's repository, else the working folder)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--stage", args->stage, "Stage of .glsl/.hlsl inputs: vert, frag, comp");
   OneValueEach(cmd->add_option("--preamble", args->preambles,
                                "File whose text goes after each shader's #version line (what "

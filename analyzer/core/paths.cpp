@@ -13,6 +13,21 @@ std::string ReportPath(const fs::path& path) {
   return absolute.string();
 }
 
+bool IsWithinFolder(const fs::path& path, const fs::path& folder) {
+  std::error_code ec;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) return false;
+  const fs::path root = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+  if (ec) return false;
+  // Component by component, so /repo-other is not inside /repo.
+  auto r = root.begin();
+  for (auto p = resolved.begin(); r != root.end(); ++p, ++r) {
+    if (r->empty()) continue;  // the trailing "" of "/repo/"
+    if (p == resolved.end() || *p != *r) return false;
+  }
+  return true;
+}
+
 bool PathEndsWith(const std::string& path, const std::string& suffix) {
   return path.size() >= suffix.size() &&
          path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;

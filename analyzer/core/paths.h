@@ -12,6 +12,11 @@ namespace tierlint {
 // argument. Paths outside the working folder stay absolute.
 std::string ReportPath(const std::filesystem::path& path);
 
+// Whether `path` is `folder` or inside it, after symlinks and `..` are
+// resolved in both (a symlink inside a folder that points out of it is
+// outside). Paths that do not exist are compared as far as they resolve.
+bool IsWithinFolder(const std::filesystem::path& path, const std::filesystem::path& folder);
+
 // Whether the path's text ends with `suffix` (".json"); unlike
 // path::extension(), a file named just ".json" counts.
 bool PathEndsWith(const std::string& path, const std::string& suffix);

@@ -1,9 +1,11 @@
 #include "driver/file_variants.h"
 
+#include <filesystem>
 #include <unordered_map>
 
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "core/paths.h"
 #include "frontend/compiler.h"
 #include "frontend/variants.h"
 
@@ -36,10 +38,33 @@ std::vector<AnalyzedInput> AnalyzeFileVariants(const std::string& path, const Ru
     out.push_back(std::move(failed));
     return out;
   }
+  // A config is part of the tree under review (a pull request can change it):
+  // the files it names must lie under the include root or the config's own
+  // folder, like an #include. What the command line names is the workflow's
+  // choice and is not checked.
+  const std::string include_root = IncludeRootFor(path, options.input);
+  const std::string config_folder = std::filesystem::path(config.path).parent_path().string();
+  const auto outside_root = [&](const std::string& named, const std::string& key) {
+    if (IsWithinFolder(named, include_root) ||
+        IsWithinFolder(named, config_folder.empty() ? "." : config_folder))
+      return false;
+    failed.file = path;
+    failed.stage = file.stage;
+    failed.diagnostics.push_back({Severity::kError,
+                                  {config.path},
+                                  "its \"" + key + "\" names '" + named +
+                                      "', outside the include root '" + include_root +
+                                      "' and the config's folder (--include-root sets the root)"});
+    out.push_back(std::move(failed));
+    return true;
+  };
+  for (const std::string& dir : config.include_dirs)
+    if (outside_root(dir, "include_dirs")) return out;
   // The config's preamble files go before the command line's (project-wide
   // first, then what this run adds).
   std::vector<CompileOptions::PreambleFile> config_preamble;
   for (const std::string& preamble_file : config.preamble_files) {
+    if (outside_root(preamble_file, "preamble")) return out;
     std::optional<std::string> text = ReadFile(preamble_file);
     if (!text) {
       failed.file = path;
@@ -59,6 +84,7 @@ std::vector<AnalyzedInput> AnalyzeFileVariants(const std::string& path, const Ru
     compile.preamble.insert(compile.preamble.begin(), config_preamble.begin(),
                             config_preamble.end());
     if (!compile.glsl_version) compile.glsl_version = config.glsl_version;
+    compile.include_roots = {include_root};
     for (const std::string& dir : config.include_dirs) compile.include_dirs.push_back(dir);
     // A name defined on the command line wins over the config's and the
     // variant's definition of it (glslang would say "Macro redefined").

@@ -207,11 +207,24 @@ bool LoadInput(const std::string& path, const InputOptions& options, LoadedFile*
   return true;
 }
 
+std::string IncludeRootFor(const std::string& input_path, const InputOptions& options) {
+  if (!options.include_root.empty()) return options.include_root;
+  std::error_code ec;
+  for (fs::path dir = fs::absolute(input_path, ec).parent_path(); !ec && !dir.empty();
+       dir = dir.parent_path()) {
+    if (fs::exists(dir / ".git", ec)) return ReportPath(dir);
+    if (dir == dir.root_path()) break;
+  }
+  return ".";
+}
+
 AnalyzedInput AnalyzeInput(const std::string& path, const InputOptions& options) {
   LoadedFile file;
   AnalyzedInput failed;
   if (!LoadInput(path, options, &file, &failed)) return failed;
-  return AnalyzeSource(path, file.source, file.stage, file.kind, options.compile);
+  CompileOptions compile = options.compile;
+  compile.include_roots = {IncludeRootFor(path, options)};
+  return AnalyzeSource(path, file.source, file.stage, file.kind, compile);
 }
 
 }  // namespace tierlint

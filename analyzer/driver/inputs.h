@@ -16,6 +16,9 @@ namespace tierlint {
 
 struct InputOptions {
   CompileOptions compile;
+  // --include-root: where #include may read (with the shader's folder and the
+  // -I folders); "" = IncludeRootFor's default.
+  std::string include_root;
   std::optional<Stage> stage;        // --stage, for .glsl / .hlsl
   size_t max_file_bytes = 4u << 20;  // larger inputs are refused with a message
 };
@@ -32,6 +35,12 @@ std::vector<std::string> CollectInputs(const std::vector<std::string>& paths,
                                        std::vector<Diagnostic>* diagnostics,
                                        const std::vector<std::string>& excludes = {},
                                        bool stage_given = false);
+
+// The folder an input's includes and its config's include_dirs and preamble
+// files must lie in: --include-root, else the input's repository (the nearest
+// folder at or above it holding .git: in CI, the checkout), else the working
+// folder.
+std::string IncludeRootFor(const std::string& input_path, const InputOptions& options);
 
 AnalyzedInput AnalyzeInput(const std::string& path, const InputOptions& options);
 

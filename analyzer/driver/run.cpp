@@ -72,6 +72,7 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
   j["models_from_command_line"] = options.models_from_command_line;
   const CompileOptions& c = options.input.compile;
   j["include_dirs"] = c.include_dirs;
+  j["include_root"] = options.input.include_root;
   Json defines = Json::array();
   for (const auto& [name, value] : c.defines) defines.push_back(name + "=" + value);
   j["defines"] = defines;

@@ -18,6 +18,7 @@
 #include <spirv-tools/optimizer.hpp>
 
 #include "core/file_io.h"
+#include "core/paths.h"
 #include "frontend/isolated_compiler.h"
 #include "frontend/lifting.h"
 #include "frontend/loop_unrolling.h"
@@ -46,14 +47,21 @@ EShLanguage ToGlslang(Stage stage) {
 }
 
 // Resolves #include "x" against the including file's folder, then -I folders;
-// #include <x> against -I folders only. Tracks the chain of open includes
+// #include <x> against -I folders only. With include roots, a file that
+// resolves (symlinks followed) outside them, the main file's folder and the -I
+// folders is refused, not read. Tracks the chain of open includes
 // (glslang releases them in LIFO order when their text is consumed) so that a
 // cycle is reported as one, naming the files, before the depth limit.
 class Includer : public glslang::TShader::Includer {
  public:
-  Includer(const std::string& main_path, const std::vector<std::string>& dirs, int max_depth)
-      : main_path_(main_path), dirs_(dirs), max_depth_(max_depth) {
+  Includer(const std::string& main_path, const CompileOptions& options)
+      : main_path_(main_path), dirs_(options.include_dirs), max_depth_(options.max_include_depth) {
     chain_.push_back({main_path, IdentityOf(main_path)});
+    if (!options.include_roots.empty()) {
+      allowed_ = options.include_roots;
+      allowed_.push_back(fs::path(main_path).parent_path().string());
+      allowed_.insert(allowed_.end(), dirs_.begin(), dirs_.end());
+    }
   }
 
   IncludeResult* includeLocal(const char* header, const char* includer, size_t depth) override {
@@ -138,6 +146,14 @@ class Includer : public glslang::TShader::Includer {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) return nullptr;
     const std::string name = path.lexically_normal().string();
+    if (!allowed_.empty() && std::none_of(allowed_.begin(), allowed_.end(), [&](const auto& dir) {
+          return IsWithinFolder(path, dir.empty() ? "." : dir);
+        }))
+      return Fail(header, "refusing to include '" + name +
+                              "': it is, or links to, a file outside the include root '" +
+                              allowed_.front() +
+                              "', the shader's folder and the -I folders (--include-root sets "
+                              "the root)");
     const std::string identity = IdentityOf(path);
     const auto open_copies = std::count_if(chain_.begin(), chain_.end(),
                                            [&](const Open& o) { return o.identity == identity; });
@@ -178,6 +194,7 @@ class Includer : public glslang::TShader::Includer {
   std::string main_path_;
   const std::vector<std::string>& dirs_;
   int max_depth_;
+  std::vector<std::string> allowed_;  // empty: no confinement
   std::vector<std::string> included_;
   std::unordered_map<std::string, std::string> contents_;  // by name, as included
   std::vector<Open> chain_;  // the main file, then every include still being read
@@ -490,7 +507,7 @@ std::optional<Diagnostic> CheckMacroExpansion(const CompileInput& input,
   if (options.max_macro_expansion == 0) return std::nullopt;
   if (text.find('#') == std::string::npos && full_preamble.empty()) return std::nullopt;
   std::vector<MacroSourceText> texts{{"", full_preamble}, {input.path, text}};
-  Includer includer(input.path, options.include_dirs, options.max_include_depth);
+  Includer includer(input.path, options);
   constexpr size_t kMostFiles = 256;
   std::vector<std::string> seen;
   // Depth-first, as the preprocessor reads them; `releaseInclude` keeps the
@@ -526,7 +543,7 @@ GlslangAttempt RunGlslang(const CompileInput& input, const CompileOptions& optio
   const ShaderStrings strings(text, input.path);
   const EShMessages messages =
       SetUpShader(shader, input, options, text, full_preamble, target, hlsl, strings);
-  Includer includer(input.path, options.include_dirs, options.max_include_depth);
+  Includer includer(input.path, options);
   const bool parsed = shader.parse(GetDefaultResources(), default_version.version,
                                    default_version.profile, false, false, messages, includer);
   attempt.included = includer.included();
@@ -604,7 +621,7 @@ PreprocessedSource PreprocessInOwnLanguage(
   const std::string marked_preamble = full_preamble + kEndOfPreamble + "\n";
   const EShMessages messages =
       SetUpShader(shader, input, options, text, marked_preamble, Target::kNone, false, strings);
-  Includer includer(input.path, options.include_dirs, options.max_include_depth);
+  Includer includer(input.path, options);
   const DefaultVersion version = DefaultVersionOf(language);
   std::string output;
   out.ok = shader.preprocess(GetDefaultResources(), version.version, version.profile, false, false,
@@ -791,7 +808,7 @@ Result<std::string> Preprocess(const CompileInput& input, const CompileOptions& 
   const Target target = hlsl || LooksLikeVulkanGlsl(input.source) ? Target::kVulkan : Target::kNone;
   const EShMessages messages =
       SetUpShader(shader, input, options, text, full_preamble, target, hlsl, strings);
-  Includer includer(input.path, options.include_dirs, options.max_include_depth);
+  Includer includer(input.path, options);
   std::string output;
   const DefaultVersion version = DefaultVersionOf(prepared.language);
   if (!shader.preprocess(GetDefaultResources(), version.version, version.profile, false, false,

@@ -20,6 +20,10 @@ class CompilerPool;  // frontend/isolated_compiler.h
 
 struct CompileOptions {
   std::vector<std::string> include_dirs;
+  // Folders an #include may read from, besides the main file's folder and the
+  // include_dirs, after symlinks are resolved: a pull request's shader must
+  // not pull /etc/passwd into a report. Empty: anywhere.
+  std::vector<std::string> include_roots;
   std::vector<std::pair<std::string, std::string>> defines;  // NAME, VALUE ("" = defined)
   // What the application puts in front of the source (--preamble, config
   // "preamble"), in order: glslang reads it after the #version line. A

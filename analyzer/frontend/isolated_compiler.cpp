@@ -134,6 +134,7 @@ std::string EncodeRequest(Operation op, const CompileInput& input, const Compile
   w.U32(static_cast<uint32_t>(input.stage));
   w.U32(static_cast<uint32_t>(input.kind));
   w.Strs(options.include_dirs);
+  w.Strs(options.include_roots);
   w.U32(static_cast<uint32_t>(options.defines.size()));
   for (const auto& [name, value] : options.defines) {
     w.Str(name);
@@ -167,6 +168,7 @@ bool DecodeRequest(const std::string& bytes, Operation* op, CompileInput* input,
   input->stage = static_cast<Stage>(stage);
   input->kind = static_cast<SourceKind>(kind);
   options->include_dirs = r.Strs();
+  options->include_roots = r.Strs();
   const uint32_t defines = r.U32();
   for (uint32_t i = 0; r.ok() && i < defines; ++i) {
     std::string name = r.Str();

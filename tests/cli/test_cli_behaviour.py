@@ -307,7 +307,8 @@ with open(covered) as f:
     covered_text = f.read()
 with open(covered, "w") as f:
     f.write(covered_text + "// tierlint: coverage(1.0)\n")
-rc, out_text, _ = run("lint", covered, "--tier", "mid")
+# (The copy's includes are outside this checkout: --include-root allows them.)
+rc, out_text, _ = run("lint", covered, "--tier", "mid", "--include-root", tmp)
 check(rc == 1, f"an error-level finding exits 1 (got {rc})")
 check("[tier-budget-exceeded]" in out_text, "findings print with their rule id")
 
