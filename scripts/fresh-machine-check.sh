@@ -74,7 +74,8 @@ debootstrap --variant=minbase bookworm "$chroot_dir" "$mirror" >"$log_dir/deboot
 echo "fresh-machine-check: debootstrap took $((SECONDS - step_start)) s"
 cp /etc/resolv.conf "$chroot_dir/etc/resolv.conf"
 mount_into proc -t proc proc
-mount_into dev/shm -t tmpfs tmpfs  # the browser test's Chromium wants it
+mount_into dev/pts -t devpts -o newinstance,ptmxmode=0666 devpts  # apt's and the tests' terminals
+mount_into dev/shm -t tmpfs tmpfs                                  # Chromium's shared memory
 
 # The commit under test, as a clone (a fresh checkout: no build/, no .deps/),
 # and ../shared beside it read-only, as CI has it.

@@ -3,6 +3,8 @@
 // beyond what the library tells it.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -19,6 +21,17 @@ namespace {
 // commas where it has a delimiter), as a compiler's -D and -I do: CLI11's
 // default would let `--gpu mali-400-mp shader.frag` swallow the shader path.
 CLI::Option* OneValueEach(CLI::Option* option) { return option->allow_extra_args(false); }
+
+// CLI11 reads "-3" into an unsigned option as a huge number, so a limit the
+// user meant to set would be off; its NonNegativeNumber would spell DBL_MAX out.
+const CLI::Validator kCount(
+    [](const std::string& text) {
+      const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      });
+      return digits ? std::string() : "wants a whole number, 0 or more, not '" + text + "'";
+    },
+    "COUNT");
 
 void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_option("paths", args->paths, "Shader files or directories")->required();
@@ -45,16 +58,18 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
       ->check(CLI::IsMember({"low", "mid", "high"}));
   cmd->add_option("--models", args->models_dir, "Folder of extra or overriding model files");
   cmd->add_option("--baseline", args->baseline, "Shader that costs 100% (the seed's table)");
-  cmd->add_option("--max-file-size", args->max_file_size, "Largest input in bytes");
+  cmd->add_option("--max-file-size", args->max_file_size, "Largest input in bytes")->check(kCount);
   // --timeout and -j are checked with the other values (ToRequest), in words:
   // CLI11's range check would spell DBL_MAX out.
   cmd->add_option("--timeout", args->timeout,
                   "Seconds one input may spend compiling before it is stopped (default 20)");
   OneValueEach(cmd->add_option("--variant", args->variants,
                                "A variant axis: 'A,B' (_ = no keyword); repeatable"));
-  cmd->add_option("--max-variants", args->max_variants, "Most variants per file (default 256)");
+  cmd->add_option("--max-variants", args->max_variants, "Most variants per file (default 256)")
+      ->check(kCount);
   cmd->add_option("--max-macro-expansion", args->max_macro_expansion,
-                  "Most tokens one macro use may expand to (default 262144; 0: no limit)");
+                  "Most tokens one macro use may expand to (default 262144; 0: no limit)")
+      ->check(kCount);
   cmd->add_option("--config", args->config,
                   "Config file for every input (else .tierlint.json found upward)");
   cmd->add_option("-j,--jobs", args->jobs, "Worker threads (default: the machine's cores)");

@@ -67,6 +67,16 @@ check(rc == 2 and "tierlint: error: -j/--jobs wants a number of worker threads" 
 rc, _, err = run("lint", SHADER, "-j", "0", "--no-cache")
 check(rc == 0, f"-j 0 (the machine's cores) still runs: {err!r}")
 
+# The unsigned limits: a negative or non-numeric value is refused, naming the
+# option, not wrapped around to 2^64 - N (no limit at all).
+for option in ("--max-variants", "--max-file-size", "--max-macro-expansion"):
+    for value in ("-3", "many"):
+        rc, _, err = run("lint", SHADER, option, value)
+        check(rc == 2 and f"tierlint: error: {option}: wants a whole number, 0 or more, not '{value}'"
+              in err and "179769" not in err, f"{option} {value} is refused in words: {err!r}")
+rc, _, err = run("lint", SHADER, "--max-variants", "16", "--max-file-size", "100000", "--no-cache")
+check(rc == 0, f"whole-number limits still run: {err!r}")
+
 
 def lint_on_terminal(term):
     """The text lint writes when stdout is a terminal with TERM=term."""
