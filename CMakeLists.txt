@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.22)
-project(tierlint VERSION 0.1.0 LANGUAGES CXX)
+# The one place the project's URL is written: SARIF's tool.driver.informationUri,
+# and under /blob/main/docs/rules/ each rule's helpUri (its page in this
+# repository). A fork or mirror configures its own.
+set(TIERLINT_HOMEPAGE_URL "https://github.com/tierlint/tierlint" CACHE STRING
+    "The tierlint repository's URL (a GitHub repository: rule pages are <URL>/blob/main/docs/rules/)")
+project(tierlint VERSION 0.1.0 HOMEPAGE_URL "${TIERLINT_HOMEPAGE_URL}" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

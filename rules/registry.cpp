@@ -49,6 +49,15 @@ const std::vector<Rule>& AllRules() {
   return *rules;
 }
 
+// What is reported about inputs that could not be analyzed (rules/<id>.cpp),
+// sorted by id: documented like the rules, but no lint rules (rule.h).
+RuleInfo CompileErrorInfo();
+
+const std::vector<RuleInfo>& InputErrorRules() {
+  static const auto* infos = new std::vector<RuleInfo>{CompileErrorInfo()};
+  return *infos;
+}
+
 std::string FormatNumber(double value) {
   char buffer[64];
   if (std::fabs(value - std::round(value)) < 1e-9 || std::fabs(value) >= 100)

@@ -108,6 +108,12 @@ const Rule* FindRule(const std::string& id) {
   return nullptr;
 }
 
+const RuleInfo* FindInputErrorRule(const std::string& id) {
+  for (const RuleInfo& info : InputErrorRules())
+    if (info.id == id) return &info;
+  return nullptr;
+}
+
 std::string RuleMarkdown(const RuleInfo& info) {
   std::ostringstream md;
   md << "# " << info.id << "\n\n"

@@ -112,6 +112,15 @@ struct Rule {
 const std::vector<Rule>& AllRules();
 const Rule* FindRule(const std::string& id);
 
+// What tierlint reports about an input it could not analyze (`compile-error`:
+// the front end's error at a line), sorted by id (rules/registry.cpp). Each is
+// documented like a rule (`tierlint explain`, docs/rules/<id>.md, SARIF
+// rules[] and results) but is no lint rule: it has no check and cannot be
+// configured, suppressed or baselined, since a shader that does not compile is
+// an error whatever the config says.
+const std::vector<RuleInfo>& InputErrorRules();
+const RuleInfo* FindInputErrorRule(const std::string& id);
+
 // What a config says about one rule (.tierlint.json "rules": {"id": ...}).
 struct RuleSetting {
   bool enabled = true;

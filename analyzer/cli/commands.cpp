@@ -42,6 +42,25 @@ std::string Dump(const Json& json) {
   return json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
+// --sarif-root DIR: the folder %SRCROOT% stands for, through symlinks as the
+// working folder is; nullopt after an error on stderr.
+std::optional<SarifOptions> SarifOptionsFor(const std::string& root, const std::string& format) {
+  SarifOptions options;
+  if (root.empty()) return options;
+  if (format != "sarif") {
+    std::cerr << "tierlint: error: --sarif-root is for --format sarif\n";
+    return std::nullopt;
+  }
+  std::error_code ec;
+  const std::filesystem::path folder = std::filesystem::canonical(root, ec);
+  if (ec || !std::filesystem::is_directory(folder)) {
+    std::cerr << root << ": error: --sarif-root takes an existing folder (the repository root)\n";
+    return std::nullopt;
+  }
+  options.source_root = folder.string();
+  return options;
+}
+
 void PrintDiagnostics(const std::vector<Diagnostic>& diagnostics) {
   for (const Diagnostic& d : diagnostics) std::cerr << FormatDiagnostic(d) << "\n";
 }
@@ -261,6 +280,8 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
       return kExitBadInput;
     }
   }
+  const std::optional<SarifOptions> sarif = SarifOptionsFor(lint.sarif_root, lint.format);
+  if (!sarif) return kExitBadInput;
   auto run = PlanAndRun(args, /*lint=*/true);
   if (!run) return kExitBadInput;
   RunResult& result = run->result;
@@ -269,7 +290,7 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
   if (lint.format == "json")
     text = Dump(result.report);
   else if (lint.format == "sarif")
-    text = Dump(ToSarif(result.report));
+    text = Dump(ToSarif(result.report, *sarif));
   else
     text = RenderFindings(result.report, UseColor(lint.color));
   if (!WriteOutput(lint.output, text)) return kExitBadInput;
@@ -295,11 +316,12 @@ int ListRules(const std::string& format) {
 
 int RunExplain(const std::string& id) {
   const Rule* rule = FindRule(id);
-  if (!rule) {
+  const RuleInfo* info = rule ? &rule->info : FindInputErrorRule(id);
+  if (!info) {
     std::cerr << "tierlint: error: unknown rule '" << id << "' (see `tierlint rules`)\n";
     return kExitBadInput;
   }
-  WriteOutput("", RuleMarkdown(rule->info));
+  WriteOutput("", RuleMarkdown(*info));
   return kExitOk;
 }
 
@@ -343,7 +365,9 @@ int RunMerge(const std::vector<std::string>& paths, const std::string& output,
 }
 
 int RunRender(const std::string& path, const std::string& format, const std::string& output,
-              const std::string& color) {
+              const std::string& color, const std::string& sarif_root) {
+  const std::optional<SarifOptions> sarif = SarifOptionsFor(sarif_root, format);
+  if (!sarif) return kExitBadInput;
   auto report = ReadReport(path);
   if (!report) {
     std::cerr << report.error() << "\n";
@@ -354,7 +378,7 @@ int RunRender(const std::string& path, const std::string& format, const std::str
   PrintDiagnostics(ReportDiagnostics(*report));
   std::string text;
   if (format == "sarif")
-    text = ToSarif(*report).dump(2) + "\n";
+    text = ToSarif(*report, *sarif).dump(2) + "\n";
   else if (format == "matrix")
     text = RenderMatrix(*report);
   else

@@ -45,6 +45,7 @@ struct LintArgs {
   std::string output;
   std::string fail_on;
   std::string color = "auto";
+  std::string sarif_root;  // --sarif-root: the folder SARIF URIs are relative to
 };
 
 struct CalibrateArgs {
@@ -85,9 +86,11 @@ int RunConfigDump(const std::string& config_path, const std::string& for_path);
 int RunMerge(const std::vector<std::string>& paths, const std::string& output,
              const MergeOptions& options);
 
-// `render`: a saved JSON report as text findings, the matrix or SARIF.
+// `render`: a saved JSON report as text findings, the matrix or SARIF (with
+// `sarif_root`: URIs relative to it; the report's paths are taken relative to
+// the working folder, as the run that saved it had them).
 int RunRender(const std::string& path, const std::string& format, const std::string& output,
-              const std::string& color);
+              const std::string& color, const std::string& sarif_root);
 
 // `diff OLD NEW`: per shader, variant and GPU, the change in cycles and registers.
 int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,

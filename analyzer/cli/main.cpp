@@ -153,6 +153,10 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       ->check(CLI::IsMember({"error", "warning", "note", "never"}));
   lint_cmd->add_option("--color", lint_args.color, "auto, always or never (NO_COLOR is honoured)")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  const char* sarif_root_help =
+      "With --format sarif: file URIs relative to DIR (the repository root) as %SRCROOT% "
+      "(default: the working folder)";
+  lint_cmd->add_option("--sarif-root", lint_args.sarif_root, sarif_root_help);
 
   std::string rules_format = "text";
   CLI::App* rules_cmd = app.add_subcommand("rules", "List the lint rules");
@@ -188,6 +192,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   render_cmd->add_option("-o,--output", render_output, "Write to FILE");
   render_cmd->add_option("--color", render_color, "auto, always or never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  std::string render_sarif_root;
+  render_cmd->add_option("--sarif-root", render_sarif_root, sarif_root_help);
 
   std::string diff_old, diff_new, diff_format = "text";
   double diff_fail_above = -1;
@@ -297,7 +303,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   if (*models_cmd) return RunModels(models_dir, models_format);
   if (*lint_cmd) return RunLint(lint, lint_args);
   if (*merge_cmd) return RunMerge(merge_paths, merge_output, merge_options);
-  if (*render_cmd) return RunRender(render_path, render_format, render_output, render_color);
+  if (*render_cmd)
+    return RunRender(render_path, render_format, render_output, render_color, render_sarif_root);
   if (*diff_cmd) return RunDiff(diff_old, diff_new, diff_format, diff_fail_above);
   if (*calibrate_cmd) return RunCalibrate(calibrate);
   if (*rules_cmd) return ListRules(rules_format);

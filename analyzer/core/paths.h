@@ -17,6 +17,11 @@ std::string ReportPath(const std::filesystem::path& path);
 // outside). Paths that do not exist are compared as far as they resolve.
 bool IsWithinFolder(const std::filesystem::path& path, const std::filesystem::path& folder);
 
+// `path` (absolute, or relative to the working folder) relative to the folder
+// `root` when it is below it, else absolute; both normalized. ReportPath is
+// this with the working folder as the root.
+std::string PathRelativeTo(const std::filesystem::path& path, const std::filesystem::path& root);
+
 // Whether the path's text ends with `suffix` (".json"); unlike
 // path::extension(), a file named just ".json" counts.
 bool PathEndsWith(const std::string& path, const std::string& suffix);

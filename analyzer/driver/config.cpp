@@ -156,6 +156,10 @@ Result<LintConfig> ParseConfig(const std::string& text, const std::string& path)
     for (auto it = j["rules"].begin(); it != j["rules"].end(); ++it) {
       const std::string key = "/rules/" + it.key();
       const Rule* rule = FindRule(it.key());
+      if (!rule && FindInputErrorRule(it.key()))
+        return KeyError(path, key,
+                        "not a lint rule: it reports inputs that do not compile, which are "
+                        "errors whatever the config says");
       if (!rule) return KeyError(path, key, "unknown rule (see `tierlint rules`)");
       RuleSetting setting;
       const Json& v = it.value();

@@ -55,6 +55,12 @@ std::vector<Diagnostic> DiagnosticsOf(const Json& list) {
 
 std::vector<Diagnostic> ReportDiagnostics(const Json& report) {
   std::vector<Diagnostic> out = DiagnosticsOf(report.value("diagnostics", Json::array()));
+  for (Diagnostic& diagnostic : InputDiagnostics(report)) out.push_back(std::move(diagnostic));
+  return out;
+}
+
+std::vector<Diagnostic> InputDiagnostics(const Json& report) {
+  std::vector<Diagnostic> out;
   const Json inputs = report.value("inputs", Json::array());
   for (size_t begin = 0; begin < inputs.size();) {
     // One file's variants are consecutive entries.

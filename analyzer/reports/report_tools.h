@@ -18,6 +18,9 @@ Result<Json> ReadReport(const std::string& path);
 // own, then each file's, given once per file with a note naming the variants
 // when only some of them gave it.
 std::vector<Diagnostic> ReportDiagnostics(const Json& report);
+// The part of ReportDiagnostics that the inputs gave (compile errors, missing
+// includes), without the run's own.
+std::vector<Diagnostic> InputDiagnostics(const Json& report);
 
 // True when the run that made `report` exited 2: an input failed, or the run
 // itself reported an error (a missing input, a bad config).

@@ -48,6 +48,13 @@ std::string RulesIndexMarkdown() {
   for (const Rule& rule : AllRules())
     md << "| [" << rule.info.id << "](" << rule.info.id << ".md) | "
        << SeverityName(rule.info.default_severity) << " | " << rule.info.summary << " |\n";
+  md << "\n## Input errors\n\n"
+     << "Not lint rules: what SARIF results and `tierlint explain` name for an input that could "
+        "not be analyzed. They cannot be configured or suppressed.\n\n"
+     << "| id | severity | summary |\n|---|---|---|\n";
+  for (const RuleInfo& info : InputErrorRules())
+    md << "| [" << info.id << "](" << info.id << ".md) | " << SeverityName(info.default_severity)
+       << " | " << info.summary << " |\n";
   return md.str();
 }
 
@@ -64,6 +71,8 @@ void CheckOrUpdate(const fs::path& path, const std::string& expected) {
 TEST(RuleDocs, EveryRulePageMatchesItsMetadata) {
   for (const Rule& rule : AllRules())
     CheckOrUpdate(DocsDir() / (rule.info.id + ".md"), RuleMarkdown(rule.info));
+  for (const RuleInfo& info : InputErrorRules())
+    CheckOrUpdate(DocsDir() / (info.id + ".md"), RuleMarkdown(info));
 }
 
 TEST(RuleDocs, IndexMatchesTheRegistry) {
@@ -75,6 +84,7 @@ TEST(RuleDocs, NoPageForAnUnknownRule) {
   if (!fs::is_directory(DocsDir())) return;
   std::set<std::string> ids;
   for (const Rule& rule : AllRules()) ids.insert(rule.info.id);
+  for (const RuleInfo& info : InputErrorRules()) ids.insert(info.id);
   for (const auto& entry : fs::directory_iterator(DocsDir())) {
     const std::string name = entry.path().filename().string();
     // The index, and the measured precision of the rules (scripts/rule-precision.py).

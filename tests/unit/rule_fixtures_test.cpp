@@ -267,5 +267,24 @@ TEST(RuleRegistry, SortedKebabCaseAndDocumented) {
   }
 }
 
+// An input error (compile-error) is documented like a rule but is no lint
+// rule: a config or suppression naming it must not find a rule to turn off.
+TEST(RuleRegistry, InputErrorsAreDocumentedAndNoLintRule) {
+  static const std::regex kKebab("[a-z0-9]+(-[a-z0-9]+)*");
+  const std::vector<RuleInfo>& infos = InputErrorRules();
+  ASSERT_FALSE(infos.empty());
+  for (size_t i = 0; i < infos.size(); ++i) {
+    const RuleInfo& info = infos[i];
+    EXPECT_TRUE(std::regex_match(info.id, kKebab)) << info.id;
+    if (i > 0) EXPECT_LT(infos[i - 1].id, info.id) << "InputErrorRules() is not sorted";
+    EXPECT_EQ(FindRule(info.id), nullptr) << info.id << " is also a lint rule";
+    EXPECT_EQ(FindInputErrorRule(info.id), &info);
+    EXPECT_EQ(info.default_severity, Severity::kError) << info.id;
+    for (const std::string* field : {&info.summary, &info.what_it_flags, &info.why, &info.example,
+                                     &info.instead, &info.models_affected})
+      EXPECT_FALSE(field->empty()) << info.id << " lacks a docs field";
+  }
+}
+
 }  // namespace
 }  // namespace tierlint
