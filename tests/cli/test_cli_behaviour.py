@@ -107,6 +107,41 @@ locations = [loc["physicalLocation"]["artifactLocation"]
 check(locations and all(a["uri"].startswith("file:///") and "uriBaseId" not in a
                         for a in locations),
       f"a file outside the working folder has an absolute file URI: {locations[:1]}")
+check("originalUriBaseIds" not in sarif["runs"][0],
+      "without --sarif-root, SARIF says nothing of where %SRCROOT% is (the checkout)")
+
+# --sarif-root: run in a subfolder of the repository, the URIs are still relative
+# to its root (code scanning maps them to the files), and the run says where that is.
+outside = os.path.join(tmp, "outside.frag")
+shutil.copy(os.path.join(SOURCE, epsilon), outside)
+subfolder = os.path.join(SOURCE, "shaders")
+rc, sarif, _ = run_json("lint", os.path.join("fp16", "epsilon_1e5.frag"), outside, "--format",
+                        "sarif", "--fail-on", "never", "--sarif-root", "..", cwd=subfolder)
+run0 = sarif["runs"][0]
+check(run0.get("originalUriBaseIds") == {"%SRCROOT%": {"uri": "file://" + os.path.realpath(SOURCE) + "/"}},
+      f"--sarif-root: originalUriBaseIds gives the root as a file URI: {run0.get('originalUriBaseIds')}")
+locations = [loc["physicalLocation"]["artifactLocation"]
+             for r in run0["results"] for loc in r["locations"]]
+inside = [a for a in locations if "uriBaseId" in a]
+check(inside and all(a == {"uri": epsilon, "uriBaseId": "%SRCROOT%"} for a in inside),
+      f"--sarif-root: a file below the root is relative to it, not to the working folder: "
+      f"{inside[:1]}")
+check([a for a in locations if "uriBaseId" not in a] and
+      all(a == {"uri": "file://" + outside} for a in locations if "uriBaseId" not in a),
+      f"--sarif-root: a file outside the root keeps its absolute file URI: {locations}")
+# render of the saved report: the same, the report's paths taken from the working folder.
+saved = os.path.join(tmp, "sub.json")
+run("lint", os.path.join("fp16", "epsilon_1e5.frag"), outside, "--format", "json", "--fail-on",
+    "never", "-o", saved, cwd=subfolder)
+rc, rendered, _ = run_json("render", saved, "--format", "sarif", "--sarif-root", "..",
+                           cwd=subfolder)
+check(rendered == sarif, "render --sarif-root of the saved report equals lint --sarif-root")
+rc, _, err = run("lint", epsilon, "--sarif-root", ".")
+check(rc == 2 and "--sarif-root is for --format sarif" in err,
+      f"--sarif-root without --format sarif is refused: {rc} {err.strip()}")
+rc, _, err = run("lint", epsilon, "--format", "sarif", "--sarif-root", os.path.join(tmp, "nope"))
+check(rc == 2 and "--sarif-root takes an existing folder" in err,
+      f"a --sarif-root that is no folder is refused: {rc} {err.strip()}")
 
 # --stage is for names that do not say: a .vert in the folder stays a vertex shader.
 rc, report, err = run_json("analyze", "shaders/brdf", "--stage", "frag", "--format", "json")

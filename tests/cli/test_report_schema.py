@@ -83,8 +83,26 @@ if os.path.exists(sarif_schema):
     results = sarif["runs"][0]["results"]
     check(len(results) == len(linted["findings"]), "one SARIF result per finding")
     check(all("partialFingerprints" in r for r in results), "every result has partialFingerprints")
-    rules = [r["id"] for r in sarif["runs"][0]["tool"]["driver"]["rules"]]
+    driver = sarif["runs"][0]["tool"]["driver"]
+    rules = [r["id"] for r in driver["rules"]]
     check(all(r["ruleId"] in rules for r in results), "every result's rule is described")
+    check(all(rules[r["ruleIndex"]] == r["ruleId"] for r in results),
+          "every result's ruleIndex points at its rule")
+    # Code scanning links each alert to the rule's page: it must be this
+    # repository's docs/rules/<id>.md, and that page must exist.
+    home = driver.get("informationUri", "")
+    check(home.startswith("https://"), f"the driver has an informationUri: {home!r}")
+    for r in driver["rules"]:
+        help_uri = r.get("helpUri", "")
+        page = help_uri.split("/blob/main/", 1)[-1]
+        check(help_uri.startswith(home + "/") and page == f"docs/rules/{r['id']}.md" and
+              os.path.exists(os.path.join(SOURCE, page)),
+              f"rule {r['id']}: helpUri {help_uri!r} is its page in docs/rules/ of {home}")
+        check(r.get("name") and r["name"] != r["id"] and r["name"][0].isupper() and
+              "-" not in r["name"], f"rule {r['id']}: a PascalCase name, not the id: {r.get('name')}")
+    check("compile-error" in rules and
+          driver["rules"][rules.index("compile-error")]["defaultConfiguration"]["level"] == "error",
+          "compile-error is described among the rules, as an error")
     # A shader that fails to compile is a failed run in code scanning, not a
     # green one: invocations[0] says so and carries the compiler's message.
     tmp = temp_dir()
@@ -113,11 +131,50 @@ if os.path.exists(sarif_schema):
         check(loc["artifactLocation"] == {"uri": "file://" + broken} and
               loc["region"] == {"startLine": 4, "startColumn": 24},
               f"the notification points at the file, line and column as results do: {loc}")
+    # ... and an alert at the compiler's line: code scanning shows results only.
+    compile_errors = [r for r in sarif["runs"][0]["results"] if r["ruleId"] == "compile-error"]
+    check(len(compile_errors) == 1, f"one compile-error result for the broken shader: "
+          f"{compile_errors}")
+    if compile_errors:
+        r = compile_errors[0]
+        rule_ids = [d["id"] for d in sarif["runs"][0]["tool"]["driver"]["rules"]]
+        check(r["level"] == "error" and "undefined_thing" in r["message"]["text"] and
+              rule_ids[r["ruleIndex"]] == "compile-error",
+              f"the compile-error result is an error with the compiler's message: {r}")
+        check(r["locations"][0]["physicalLocation"] == {
+                  "artifactLocation": {"uri": "file://" + broken},
+                  "region": {"startLine": 4, "startColumn": 24}},
+              f"the compile-error result is at the compiler's file, line and column: {r}")
+        check(r.get("partialFingerprints", {}).get("tierlintFingerprint/v1"),
+              "the compile-error result has a fingerprint (alerts survive re-runs)")
+    check(any(r["ruleId"] != "compile-error" for r in sarif["runs"][0]["results"]),
+          "the findings of the shader that compiled are still there")
     # The same SARIF from the saved JSON report (the CI artifact path).
     saved = os.path.join(tmp, "failed.json")
     run("lint", broken, good, "--format", "json", "--fail-on", "never", "--no-cache", "-o", saved)
     rc, rendered, _ = run_json("render", saved, "--format", "sarif")
     check(rendered == sarif, "render --format sarif of the saved report equals lint --format sarif")
+    # A missing #include is the preprocessor's error at the #include line; the same
+    # error in every variant of a file is one alert.
+    with open(os.path.join(tmp, "includer.frag"), "w") as f:
+        f.write("#version 300 es\n#pragma multi_compile _ FOG\nprecision mediump float;\n"
+                "#include \"no_such_file.glsl\"\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n")
+    rc, other, _ = run_json("lint", os.path.join(tmp, "includer.frag"), "--format", "sarif",
+                            "--fail-on", "never", "--no-cache")
+    includes = [(r["locations"][0]["physicalLocation"].get("region"), r["message"]["text"])
+                for r in other["runs"][0]["results"] if r["ruleId"] == "compile-error"]
+    check(rc == 2 and len(includes) == 1 and includes[0][0] == {"startLine": 4, "startColumn": 1}
+          and "no_such_file.glsl" in includes[0][1],
+          f"a missing #include is one compile-error result at its line (2 variants): {includes}")
+    # An error that points at no line (invalid SPIR-V) is no alert, only a notification.
+    with open(os.path.join(tmp, "garbage.spv"), "wb") as f:
+        f.write(b"not spir-v")
+    rc, other, _ = run_json("lint", os.path.join(tmp, "garbage.spv"), "--format", "sarif",
+                            "--fail-on", "never", "--no-cache")
+    run0 = other["runs"][0]
+    check(rc == 2 and not run0["results"] and run0["invocations"][0].get(
+              "toolExecutionNotifications"),
+          f"an input error without a line is a notification, not a result: {run0['results']}")
     rc, sarif, _ = run_json("lint", good, "--format", "sarif", "--fail-on", "never")
     invocations = sarif["runs"][0].get("invocations", [])
     check(len(invocations) == 1 and invocations[0].get("executionSuccessful") is True and
