@@ -10,6 +10,7 @@ jobs:
     runs-on: ubuntu-latest
     container: debian:12
     strategy:
+      fail-fast: false        # a shard that fails must not cancel the others: the report needs all
       matrix:
         shard: [1, 2, 3, 4]   # spread a large shader tree over four machines
     steps:
@@ -21,16 +22,23 @@ jobs:
           /opt/tierlint/scripts/install-deps.sh && /opt/tierlint/scripts/build.sh
         env:
           TIERLINT_REPO: ${{ vars.TIERLINT_REPO }}
+      # Exits 2 when a shader does not compile, whatever --fail-on: the shard is
+      # red, and its report (which has the compile error) is uploaded anyway.
+      # (Shaders in a subfolder: run this and the report job's commands there,
+      # `working-directory: game`, and give the SARIF render
+      # `--sarif-root "$GITHUB_WORKSPACE"` so that alerts map to the files.)
       - name: Lint (one shard)
         run: |
           /opt/tierlint/build/analyzer/tierlint lint shaders/ --shard ${{ matrix.shard }}/4 \
             --format json -o shard-${{ matrix.shard }}.json --fail-on never
       - uses: actions/upload-artifact@v4
+        if: ${{ !cancelled() }}
         with:
           name: tierlint-shard-${{ matrix.shard }}
           path: shard-${{ matrix.shard }}.json
   report:
     needs: tierlint
+    if: ${{ !cancelled() }}   # also after a failed shard: its compile errors become alerts
     runs-on: ubuntu-latest
     container: debian:12
     steps:
@@ -50,17 +58,27 @@ jobs:
         run: |
           t=/opt/tierlint/build/analyzer/tierlint
           $t merge shard-*.json -o tierlint.json    # exit 2 when a shard is missing
-          # render exits 2 when an input failed to compile (as the lint did); the
-          # SARIF is written first and says so in invocations[0], and the log
-          # still gets the findings and the compile errors.
+          # render exits 2 when an input failed to compile (as the lint did),
+          # after writing the SARIF: each compile error is an error-level alert
+          # (rule compile-error) and invocations[0] says the run failed. The log
+          # gets the findings and the compile errors.
           status=0
           $t render tierlint.json --format sarif -o tierlint.sarif || status=$?
           $t render tierlint.json || status=$?  # compiler-style findings in the log
-          [ "$status" = 0 ]
           # Fail the job when an error-level finding exists.
-          ! grep -q '"severity": "error"' tierlint.json
+          if [ "$status" = 0 ] && grep -q '"severity": "error"' tierlint.json; then status=1; fi
+          exit "$status"
+      # Both uploads run when the step above failed: the alerts and the merged
+      # report are what explains the red job.
       - uses: github/codeql-action/upload-sarif@v3
-        if: always()
+        if: ${{ !cancelled() && hashFiles('tierlint.sarif') != '' }}
         with:
           sarif_file: tierlint.sarif
           category: tierlint
+      - uses: actions/upload-artifact@v4   # for `tierlint html`, `diff`, `lint --baseline`
+        if: ${{ !cancelled() && hashFiles('tierlint.json') != '' }}
+        with:
+          name: tierlint-report
+          path: |
+            tierlint.json
+            tierlint.sarif
