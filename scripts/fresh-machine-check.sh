@@ -74,8 +74,11 @@ debootstrap --variant=minbase bookworm "$chroot_dir" "$mirror" >"$log_dir/deboot
 echo "fresh-machine-check: debootstrap took $((SECONDS - step_start)) s"
 cp /etc/resolv.conf "$chroot_dir/etc/resolv.conf"
 mount_into proc -t proc proc
-mount_into dev/pts -t devpts -o newinstance,ptmxmode=0666 devpts  # apt's and the tests' terminals
-mount_into dev/shm -t tmpfs tmpfs                                  # Chromium's shared memory
+# Terminals (apt, the tests' pty checks): a devpts of the chroot's own, whose
+# ptmx /dev/ptmx must lead to; and Chromium's shared memory.
+mount_into dev/pts -t devpts -o newinstance,ptmxmode=0666,mode=0620 devpts
+ln -sf pts/ptmx "$chroot_dir/dev/ptmx"
+mount_into dev/shm -t tmpfs tmpfs
 
 # The commit under test, as a clone (a fresh checkout: no build/, no .deps/),
 # and ../shared beside it read-only, as CI has it.
@@ -104,5 +107,7 @@ for i in "${!commands[@]}"; do
     break
   fi
 done
-echo "fresh-machine-check: $( ((status == 0)) && echo passed || echo failed) for $commit in $SECONDS s"
+verdict=passed
+((status == 0)) || verdict=failed
+echo "fresh-machine-check: $verdict for $commit in $SECONDS s"
 exit $status
