@@ -19,7 +19,7 @@ jobs:
       - name: Build tierlint
         run: |
           git clone --depth 1 "$TIERLINT_REPO" /opt/tierlint
-          /opt/tierlint/scripts/install-deps.sh && /opt/tierlint/scripts/build.sh
+          /opt/tierlint/scripts/install-deps.sh && /opt/tierlint/scripts/build.sh tierlint
         env:
           TIERLINT_REPO: ${{ vars.TIERLINT_REPO }}
       # Exits 2 when a shader does not compile, whatever --fail-on: the shard is
@@ -51,7 +51,7 @@ jobs:
       - name: Build tierlint
         run: |
           git clone --depth 1 "$TIERLINT_REPO" /opt/tierlint
-          /opt/tierlint/scripts/install-deps.sh && /opt/tierlint/scripts/build.sh
+          /opt/tierlint/scripts/install-deps.sh && /opt/tierlint/scripts/build.sh tierlint
         env:
           TIERLINT_REPO: ${{ vars.TIERLINT_REPO }}
       - name: Merge the shards, write SARIF, fail on errors
