@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.22)
-project(tierlint VERSION 0.1.0 LANGUAGES CXX)
+# The one place the project's URL is written: SARIF's tool.driver.informationUri,
+# and under /blob/main/docs/rules/ each rule's helpUri (its page in this
+# repository). A fork or mirror configures its own.
+set(TIERLINT_HOMEPAGE_URL "https://github.com/tierlint/tierlint" CACHE STRING
+    "The tierlint repository's URL (a GitHub repository: rule pages are <URL>/blob/main/docs/rules/)")
+project(tierlint VERSION 0.1.0 HOMEPAGE_URL "${TIERLINT_HOMEPAGE_URL}" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,14 +44,22 @@ find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(valijson CONFIG REQUIRED)
+# libvalijson-dev, or its headers alone, unpacked by scripts/install-deps.sh.
+find_package(valijson CONFIG REQUIRED HINTS ${PROJECT_SOURCE_DIR}/.deps/valijson/usr)
 
 add_subdirectory(analyzer)
 
+# The main job (scripts/demo.sh) needs no GoogleTest; scripts/test.sh installs it
+# and reconfigures, and its ctest refuses to pass with no tests.
 if(TIERLINT_BUILD_TESTS)
-  enable_testing()
-  find_package(GTest CONFIG REQUIRED)
-  add_subdirectory(tests)
+  find_package(GTest CONFIG QUIET)
+  if(GTest_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "GoogleTest not found: the test suite is not built "
+                   "(scripts/install-deps.sh --test installs libgtest-dev)")
+  endif()
 endif()
 if(TIERLINT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -18,6 +18,7 @@ struct CommonArgs {
   std::vector<std::string> excludes;
   std::vector<std::string> defines;
   std::vector<std::string> include_dirs;
+  std::string include_root;
   std::string stage;
   std::vector<std::string> preambles;  // files
   std::string glsl_version;
@@ -44,6 +45,7 @@ struct LintArgs {
   std::string output;
   std::string fail_on;
   std::string color = "auto";
+  std::string sarif_root;  // --sarif-root: the folder SARIF URIs are relative to
 };
 
 struct CalibrateArgs {
@@ -93,11 +95,14 @@ int RunConfigDump(const std::string& config_path, const std::string& for_path);
 int RunMerge(const std::vector<std::string>& paths, const std::string& output,
              const MergeOptions& options);
 
-// `render`: a saved JSON report as text findings, the matrix or SARIF; the
+// `render`: a saved JSON report as text findings, the matrix or SARIF. The
 // text's source lines are read under `source_root` ("" = the working
-// directory), with a warning for the files not found there.
+// directory), with a warning for the files not found there; with
+// `sarif_root`, SARIF URIs are relative to it (the report's paths are taken
+// relative to the working folder, as the run that saved it had them).
 int RunRender(const std::string& path, const std::string& format, const std::string& output,
-              const std::string& color, const std::string& source_root);
+              const std::string& color, const std::string& source_root,
+              const std::string& sarif_root);
 
 // `diff OLD NEW`: per shader, variant and GPU, the change in cycles and registers.
 int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,

@@ -3,6 +3,8 @@
 // beyond what the library tells it.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -20,6 +22,17 @@ namespace {
 // default would let `--gpu mali-400-mp shader.frag` swallow the shader path.
 CLI::Option* OneValueEach(CLI::Option* option) { return option->allow_extra_args(false); }
 
+// CLI11 reads "-3" into an unsigned option as a huge number, so a limit the
+// user meant to set would be off; its NonNegativeNumber would spell DBL_MAX out.
+const CLI::Validator kCount(
+    [](const std::string& text) {
+      const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      });
+      return digits ? std::string() : "wants a whole number, 0 or more, not '" + text + "'";
+    },
+    "COUNT");
+
 void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_option("paths", args->paths, "Shader files or directories")->required();
   OneValueEach(
@@ -28,6 +41,10 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   OneValueEach(cmd->add_option("-D,--define", args->defines, "NAME[=VALUE] for every input"));
   OneValueEach(
       cmd->add_option("-I,--include-dir", args->include_dirs, "Folder searched by #include"));
+  cmd->add_option("--include-root", args->include_root,
+                  "Folder #include may read from, besides the shader's folder and the -I "
+                  "folders (default: the shader's repository, else the working folder)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--stage", args->stage, "Stage of .glsl/.hlsl inputs: vert, frag, comp");
   OneValueEach(cmd->add_option("--preamble", args->preambles,
                                "File whose text goes after each shader's #version line (what "
@@ -41,16 +58,18 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
       ->check(CLI::IsMember({"low", "mid", "high"}));
   cmd->add_option("--models", args->models_dir, "Folder of extra or overriding model files");
   cmd->add_option("--baseline", args->baseline, "Shader that costs 100% (the seed's table)");
-  cmd->add_option("--max-file-size", args->max_file_size, "Largest input in bytes");
+  cmd->add_option("--max-file-size", args->max_file_size, "Largest input in bytes")->check(kCount);
   // --timeout and -j are checked with the other values (ToRequest), in words:
   // CLI11's range check would spell DBL_MAX out.
   cmd->add_option("--timeout", args->timeout,
                   "Seconds one input may spend compiling before it is stopped (default 20)");
   OneValueEach(cmd->add_option("--variant", args->variants,
                                "A variant axis: 'A,B' (_ = no keyword); repeatable"));
-  cmd->add_option("--max-variants", args->max_variants, "Most variants per file (default 256)");
+  cmd->add_option("--max-variants", args->max_variants, "Most variants per file (default 256)")
+      ->check(kCount);
   cmd->add_option("--max-macro-expansion", args->max_macro_expansion,
-                  "Most tokens one macro use may expand to (default 262144; 0: no limit)");
+                  "Most tokens one macro use may expand to (default 262144; 0: no limit)")
+      ->check(kCount);
   cmd->add_option("--config", args->config,
                   "Config file for every input (else .tierlint.json found upward)");
   cmd->add_option("-j,--jobs", args->jobs, "Worker threads (default: the machine's cores)");
@@ -140,6 +159,10 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       ->check(CLI::IsMember({"error", "warning", "note", "never"}));
   lint_cmd->add_option("--color", lint_args.color, "auto, always or never (NO_COLOR is honoured)")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  const char* sarif_root_help =
+      "With --format sarif: file URIs relative to DIR (the repository root) as %SRCROOT% "
+      "(default: the working folder)";
+  lint_cmd->add_option("--sarif-root", lint_args.sarif_root, sarif_root_help);
 
   std::string rules_format = "text";
   CLI::App* rules_cmd = app.add_subcommand("rules", "List the lint rules");
@@ -179,6 +202,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   render_cmd->add_option("--source-root", render_source_root,
                          "Folder the report's relative source paths are under, the only one "
                          "read (default: .)");
+  std::string render_sarif_root;
+  render_cmd->add_option("--sarif-root", render_sarif_root, sarif_root_help);
 
   std::string diff_old, diff_new, diff_format = "text";
   double diff_fail_above = -1;
@@ -306,7 +331,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   if (*lint_cmd) return RunLint(lint, lint_args);
   if (*merge_cmd) return RunMerge(merge_paths, merge_output, merge_options);
   if (*render_cmd)
-    return RunRender(render_path, render_format, render_output, render_color, render_source_root);
+    return RunRender(render_path, render_format, render_output, render_color, render_source_root,
+                     render_sarif_root);
   if (*diff_cmd) return RunDiff(diff_old, diff_new, diff_format, diff_fail_above);
   if (*calibrate_cmd) return RunCalibrate(calibrate);
   if (*rules_cmd) return ListRules(rules_format);
