@@ -21,6 +21,7 @@
 #include "driver/output_file.h"
 #include "driver/per_model_reports.h"
 #include "driver/run_plan.h"
+#include "reports/diff_formats.h"
 #include "reports/findings_text.h"
 #include "reports/html_report.h"
 #include "reports/sarif.h"
@@ -421,21 +422,29 @@ int RunRender(const std::string& path, const std::string& format, const std::str
   return ReportHasFailures(*report) ? kExitBadInput : kExitOk;
 }
 
-int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,
-            double fail_above) {
-  auto old_report = ReadReport(old_path);
-  auto new_report = ReadReport(new_path);
+int RunDiff(const DiffArgs& args) {
+  auto old_report = ReadReport(args.old_path);
+  auto new_report = ReadReport(args.new_path);
   for (const auto* r : {&old_report, &new_report})
     if (!*r) {
       std::cerr << r->error() << "\n";
       return kExitBadInput;
     }
   DiffOptions options;
-  options.fail_above = fail_above;
-  ReportDiff diff = DiffReports(*old_report, *new_report, options);
-  WriteOutput("", format == "json"
-                      ? diff.json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"
-                      : diff.text);
+  options.fail_above = args.fail_above;
+  options.fail_on = args.fail_on;
+  const ReportDiff diff = DiffReports(*old_report, *new_report, options);
+  std::string text;
+  if (args.format == "json") {
+    text = DiffJson(diff).dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+  } else if (args.format == "markdown") {
+    MarkdownOptions markdown;
+    markdown.link_base = args.link_base;
+    text = DiffMarkdown(diff, markdown);
+  } else {
+    text = DiffText(diff);
+  }
+  if (!WriteOutput(args.output, text)) return kExitBadInput;
   return diff.regressed > 0 ? 1 : kExitOk;
 }
 

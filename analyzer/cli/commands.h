@@ -104,9 +104,19 @@ int RunRender(const std::string& path, const std::string& format, const std::str
               const std::string& color, const std::string& source_root,
               const std::string& sarif_root);
 
-// `diff OLD NEW`: per shader, variant and GPU, the change in cycles and registers.
-int RunDiff(const std::string& old_path, const std::string& new_path, const std::string& format,
-            double fail_above);
+struct DiffArgs {
+  std::string old_path, new_path;
+  std::string format = "text";  // text, markdown or json
+  std::string output;           // "" = stdout
+  double fail_above = -1;       // negative: no cost gate
+  std::string fail_on;          // "" or "never": no findings gate
+  std::string link_base;        // markdown: where the files are on the web
+};
+
+// `diff OLD NEW`: per shader, variant and GPU, the change in cycles, registers,
+// bound unit and budget share, and the new, fixed and moved findings; exit 1 on
+// a regression as DiffOptions says.
+int RunDiff(const DiffArgs& args);
 
 // `models`: the GPU models, as a table or JSON.
 int RunModels(const std::string& models_dir, const std::string& format);

@@ -205,17 +205,27 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   std::string render_sarif_root;
   render_cmd->add_option("--sarif-root", render_sarif_root, sarif_root_help);
 
-  std::string diff_old, diff_new, diff_format = "text";
-  double diff_fail_above = -1;
+  DiffArgs diff_args;
   CLI::App* diff_cmd =
       app.add_subcommand("diff", "Per shader, variant and GPU: the change in cycles and registers");
-  diff_cmd->add_option("old", diff_old, "The earlier JSON report")->required();
-  diff_cmd->add_option("new", diff_new, "The later JSON report")->required();
-  diff_cmd->add_option("--format", diff_format, "text or json")
-      ->check(CLI::IsMember({"text", "json"}));
-  diff_cmd->add_option("--fail-above", diff_fail_above,
+  diff_cmd->add_option("old", diff_args.old_path, "The earlier JSON report")->required();
+  diff_cmd->add_option("new", diff_args.new_path, "The later JSON report")->required();
+  diff_cmd
+      ->add_option("--format", diff_args.format,
+                   "text, markdown (a pull-request comment or job summary) or json")
+      ->check(CLI::IsMember({"text", "markdown", "json"}));
+  diff_cmd->add_option("-o,--output", diff_args.output, "Write the diff to FILE");
+  diff_cmd->add_option("--fail-above", diff_args.fail_above,
                        "Exit 1 when a cost grows by more than PCT percent, a new shader is "
                        "over a tier budget or a shader fails now (rows marked !)");
+  diff_cmd
+      ->add_option("--fail-on", diff_args.fail_on,
+                   "Exit 1 when a finding the new report has and the old one does not reaches "
+                   "this severity (default: never)")
+      ->check(CLI::IsMember({"error", "warning", "note", "never"}));
+  diff_cmd->add_option("--link-base", diff_args.link_base,
+                       "With --format markdown: link findings and shaders to URL/PATH#LLINE "
+                       "(e.g. https://github.com/OWNER/REPO/blob/SHA); plain paths without it");
 
   std::string html_report_path, html_output, html_source_root;
   CLI::App* html_cmd = app.add_subcommand(
@@ -333,7 +343,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   if (*render_cmd)
     return RunRender(render_path, render_format, render_output, render_color, render_source_root,
                      render_sarif_root);
-  if (*diff_cmd) return RunDiff(diff_old, diff_new, diff_format, diff_fail_above);
+  if (*diff_cmd) return RunDiff(diff_args);
   if (*calibrate_cmd) return RunCalibrate(calibrate);
   if (*rules_cmd) return ListRules(rules_format);
   if (*explain_cmd) return RunExplain(explain_id);

@@ -1,17 +1,13 @@
 #include "reports/report_tools.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <tuple>
 
 #include "core/diagnostic_json.h"
 #include "core/file_io.h"
-#include "core/format.h"
 #include "findings/finding_set.h"
 #include "findings/variant_notes.h"
 #include "reports/profile_json.h"
@@ -199,173 +195,13 @@ Result<Json> MergeReports(const std::vector<Json>& shards, const std::vector<std
 
 namespace {
 
-std::string Label(const Json& input) {
-  std::string label = input["file"].get<std::string>();
-  const std::string variant = input["variant"]["name"].get<std::string>();
-  if (!variant.empty()) label += " [" + variant + "]";
-  return label;
-}
-
 std::vector<std::string> ModelIds(const Json& report) {
   std::vector<std::string> ids;
   for (const Json& m : report.value("models", Json::array())) ids.push_back(m.value("id", ""));
   return ids;
 }
 
-// The ids in `ids` that `others` lacks, in the order of `ids`.
-std::vector<std::string> Missing(const std::vector<std::string>& ids,
-                                 const std::vector<std::string>& others) {
-  std::vector<std::string> missing;
-  for (const std::string& id : ids)
-    if (std::find(others.begin(), others.end(), id) == others.end()) missing.push_back(id);
-  return missing;
-}
-
-std::string Joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
-  return out;
-}
-
-// The models whose tier budget the input's scores exceed, in report order.
-std::vector<std::string> OverBudget(const Json& input) {
-  std::vector<std::string> models;
-  for (const Json& g : input.value("gpus", Json::array())) {
-    const Json& budget = g.value("budget", Json(nullptr));
-    if (budget.is_object() && !budget.value("pass", true))
-      models.push_back(g["id"].get<std::string>());
-  }
-  return models;
-}
-
-// "10" for 10, "2.5" for 2.5: a threshold as the user typed it.
-std::string Percent(double value) {
-  std::string text = FormatFixed(value, 2);
-  while (text.back() == '0') text.pop_back();
-  if (text.back() == '.') text.pop_back();
-  return text;
-}
-
 }  // namespace
-
-ReportDiff DiffReports(const Json& old_report, const Json& new_report, const DiffOptions& options) {
-  ReportDiff diff;
-  const bool gated = options.fail_above >= 0;
-  // The mark of a row that counts for --fail-above; the closing line says what.
-  const std::string mark = "  !";
-  std::map<std::string, const Json*> old_inputs, new_inputs;
-  for (const Json& i : old_report["inputs"]) old_inputs[Label(i)] = &i;
-  for (const Json& i : new_report["inputs"]) new_inputs[Label(i)] = &i;
-  // A model in one report only has nothing to compare with: said, not skipped
-  // silently (the later run may have dropped the GPU a regression was on).
-  const std::vector<std::string> old_models = ModelIds(old_report);
-  const std::vector<std::string> new_models = ModelIds(new_report);
-  const std::vector<std::string> only_old = Missing(old_models, new_models);
-  const std::vector<std::string> only_new = Missing(new_models, old_models);
-  if (!only_old.empty())
-    diff.text += "models only in the old report (not compared): " + Joined(only_old) + "\n";
-  if (!only_new.empty())
-    diff.text += "models only in the new report (not compared): " + Joined(only_new) + "\n";
-  Json changes = Json::array(), added = Json::array(), removed = Json::array();
-  Json new_over_budget = Json::array(), failing_now = Json::array(), compiling_now = Json::array();
-  size_t slower = 0, faster = 0;
-  // A shader with no earlier cost (new, or compiling only now) regresses when
-  // it is over a budget: a pull request that adds a too-slow shader fails as
-  // one that slows an existing shader down does.
-  auto first_cost = [&](const std::string& what, const std::string& label, const Json& input) {
-    std::string line = what + ": " + label;
-    const std::vector<std::string> over = OverBudget(input);
-    if (!over.empty()) {
-      line += " (over budget on " + Joined(over) + ")";
-      new_over_budget.push_back({{"input", label}, {"models", over}});
-      if (gated) {
-        ++diff.regressed;
-        line += mark;
-      }
-    }
-    diff.text += line + "\n";
-  };
-  for (const auto& [label, input] : new_inputs) {
-    auto old = old_inputs.find(label);
-    if (old == old_inputs.end()) {
-      added.push_back(label);
-      first_cost("added", label, *input);
-      continue;
-    }
-    const bool had_cost = old->second->contains("gpus"), has_cost = input->contains("gpus");
-    if (had_cost && !has_cost) {
-      failing_now.push_back(label);
-      if (gated) ++diff.regressed;
-      diff.text += "fails now: " + label + (gated ? mark : "") + "\n";
-      continue;
-    }
-    if (!had_cost && has_cost) {
-      compiling_now.push_back(label);
-      first_cost("compiles now", label, *input);
-      continue;
-    }
-    if (!has_cost) continue;
-    std::map<std::string, const Json*> old_gpus;
-    for (const Json& g : (*old->second)["gpus"]) old_gpus[g["id"].get<std::string>()] = &g;
-    for (const Json& g : (*input)["gpus"]) {
-      auto og = old_gpus.find(g["id"].get<std::string>());
-      if (og == old_gpus.end()) continue;
-      const double before = (*og->second)["cycles"]["longest"]["total"].get<double>();
-      const double after = g["cycles"]["longest"]["total"].get<double>();
-      const double reg_before = (*og->second)["registers"]["peak"].get<double>();
-      const double reg_after = g["registers"]["peak"].get<double>();
-      if (before == after && reg_before == reg_after) continue;
-      const double percent = before > 0 ? 100.0 * (after - before) / before : 0;
-      diff.worst_increase_percent = std::max(diff.worst_increase_percent, percent);
-      slower += after > before;
-      faster += after < before;
-      const bool regressed = gated && percent > options.fail_above;
-      diff.regressed += regressed;
-      changes.push_back({{"input", label},
-                         {"model", g["id"]},
-                         {"cycles_before", Number(before)},
-                         {"cycles_after", Number(after)},
-                         {"percent", Number(percent)},
-                         {"registers_before", Number(reg_before)},
-                         {"registers_after", Number(reg_after)},
-                         {"regressed", regressed}});
-      diff.text += label + " on " + g["id"].get<std::string>() + ": " + FormatFixed(before, 2) +
-                   " -> " + FormatFixed(after, 2) + " cycles (" + (percent >= 0 ? "+" : "") +
-                   FormatFixed(percent, 1) + "%), registers " + FormatFixed(reg_before, 0) +
-                   " -> " + FormatFixed(reg_after, 0) + (regressed ? mark : "") + "\n";
-    }
-  }
-  for (const auto& [label, input] : old_inputs)
-    if (!new_inputs.count(label)) {
-      removed.push_back(label);
-      diff.text += "removed: " + label + "\n";
-    }
-  const size_t differences =
-      changes.size() + added.size() + removed.size() + failing_now.size() + compiling_now.size();
-  std::string closing = "no cost changes";
-  if (differences > 0)
-    closing = std::to_string(changes.size()) + " cost change(s) (" + std::to_string(slower) +
-              " slower, " + std::to_string(faster) + " faster), " + std::to_string(added.size()) +
-              " added, " + std::to_string(removed.size()) + " removed";
-  if (!failing_now.empty()) closing += ", " + std::to_string(failing_now.size()) + " failing now";
-  if (gated)
-    closing += "; " + std::to_string(diff.regressed) +
-               " regressed (marked !: cycles up more than " + Percent(options.fail_above) +
-               "%, new and over budget, or failing now)";
-  diff.text += closing + "\n";
-  diff.json = {{"changes", changes},
-               {"added", added},
-               {"removed", removed},
-               {"compiling_now", compiling_now},
-               {"failing_now", failing_now},
-               {"new_over_budget", new_over_budget},
-               {"models_only_in_old", only_old},
-               {"models_only_in_new", only_new},
-               {"worst_increase_percent", Number(diff.worst_increase_percent)},
-               {"fail_above", gated ? Json(Number(options.fail_above)) : Json(nullptr)},
-               {"regressed", diff.regressed}};
-  return diff;
-}
 
 namespace {
 

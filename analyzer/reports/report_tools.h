@@ -1,6 +1,6 @@
 // Working with finished JSON reports: merging shard reports into the report an
-// unsharded run prints, diffing two runs per shader, variant and GPU model, and
-// filtering findings against a baseline report.
+// unsharded run prints, and filtering findings against a baseline report. (Two
+// runs compared: reports/report_diff.h.)
 #pragma once
 
 #include <string>
@@ -38,30 +38,6 @@ struct MergeOptions {
 // versions; a missing shard too unless allowed, then a line in `warnings`.
 Result<Json> MergeReports(const std::vector<Json>& shards, const std::vector<std::string>& names,
                           const MergeOptions& options, std::vector<std::string>* warnings);
-
-struct DiffOptions {
-  // `--fail-above PCT`: a cost that grows by more than PCT percent is a
-  // regression; so are a shader new in the later report (or compiling only
-  // there) over a model's tier budget and a shader that compiled before and
-  // fails now. Negative: no threshold (nothing is a regression).
-  double fail_above = -1;
-};
-
-struct ReportDiff {  // NOLINT(bugprone-exception-escape): nlohmann::json members
-  // {"changes": [...], "added": [...], "removed": [...], "new_over_budget":
-  // [...], "failing_now": [...], "models_only_in_old": [...],
-  // "models_only_in_new": [...], "regressed": N, ...}
-  Json json;
-  // The models only one report has, one line per change (those over the
-  // threshold marked), the added and removed shaders, then a closing line.
-  std::string text;
-  double worst_increase_percent = 0;
-  size_t regressed = 0;  // with a threshold: the regressions, as DiffOptions says
-};
-// Per input (file and variant) and model both reports have: the change in
-// longest-path cycles and peak registers.
-ReportDiff DiffReports(const Json& old_report, const Json& new_report,
-                       const DiffOptions& options = {});
 
 // Drops the findings whose (rule, file, fingerprint) the baseline report has
 // on every model they fire on; one that fires on more models now keeps only
