@@ -1,5 +1,7 @@
 # .github/workflows/tierlint.yml: lint shaders on every push and pull request
-# and upload the findings to GitHub code scanning (SARIF).
+# and upload the findings to GitHub code scanning (SARIF); on a pull request,
+# also diff its costs and findings against the target branch's into the job
+# summary, and fail on what `diff --fail-above` / `--fail-on` say.
 name: tierlint
 on: [push, pull_request]
 permissions:
@@ -82,3 +84,57 @@ jobs:
           path: |
             tierlint.json
             tierlint.sarif
+  diff:
+    needs: report
+    # Also after a red report job: the summary says what changed either way.
+    if: ${{ !cancelled() && github.event_name == 'pull_request' }}
+    runs-on: ubuntu-latest
+    container: debian:12
+    steps:
+      - run: apt-get update && apt-get install -y git
+      - uses: actions/checkout@v4
+      - uses: actions/download-artifact@v4   # the merged report of the pull request: tierlint.json
+        with:
+          name: tierlint-report
+      # The base: the target branch's tree, linted here by the same tierlint, so
+      # that a difference comes from the shaders and not from the tool. (For a
+      # tree too large to lint on one machine, download the `tierlint-report`
+      # artifact of the target branch's latest push run instead, made by the
+      # same tierlint commit.)
+      - uses: actions/checkout@v4
+        with:
+          ref: ${{ github.event.pull_request.base.sha }}
+          path: base
+      - name: Build tierlint
+        run: |
+          git clone --depth 1 "$TIERLINT_REPO" /opt/tierlint
+          /opt/tierlint/scripts/install-deps.sh && /opt/tierlint/scripts/build.sh tierlint
+        env:
+          TIERLINT_REPO: ${{ vars.TIERLINT_REPO }}
+      - name: Lint the base
+        working-directory: base
+        run: |
+          # Exits 2 when a base shader does not compile; its report says so, and
+          # the diff counts it as compiling now if the pull request fixes it.
+          /opt/tierlint/build/analyzer/tierlint lint shaders/ --format json -o ../base.json \
+            --fail-on never || [ $? = 2 ]
+      # Exit 1 on a variant more than 5% slower on a GPU, a new shader over a
+      # tier budget, one failing now, or a new error-level finding; the Markdown
+      # goes to the job summary first, whatever the exit.
+      - name: Diff against the base, into the job summary
+        run: |
+          t=/opt/tierlint/build/analyzer/tierlint
+          status=0
+          $t diff base.json tierlint.json --fail-above 5 --fail-on error --format markdown \
+            --link-base "$GITHUB_SERVER_URL/$GITHUB_REPOSITORY/blob/$HEAD_SHA" \
+            -o tierlint-diff.md || status=$?
+          cat tierlint-diff.md >> "$GITHUB_STEP_SUMMARY"
+          $t diff base.json tierlint.json --fail-above 5 --fail-on error || true  # the log's copy
+          exit "$status"
+        env:
+          HEAD_SHA: ${{ github.event.pull_request.head.sha }}
+      - uses: actions/upload-artifact@v4   # to paste into a comment, or post with `gh pr comment --body-file`
+        if: ${{ !cancelled() && hashFiles('tierlint-diff.md') != '' }}
+        with:
+          name: tierlint-diff
+          path: tierlint-diff.md

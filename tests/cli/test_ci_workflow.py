@@ -9,7 +9,10 @@ build (/opt/tierlint -> a folder whose build/analyzer/tierlint is it).
 On a tree where one shader does not compile, the workflow must still upload
 the SARIF (with the compile error as an alert) and the merged report, and end
 red; on a clean tree it must end green. Either way every command it documents
-really runs."""
+really runs. A push runs without the pull-request diff job; a pull request
+(a base tree checked out at the base SHA, the head tree as the checkout) runs
+it: the Markdown diff lands in $GITHUB_STEP_SUMMARY, and the job is red only
+when a shader got slower beyond the threshold."""
 import fnmatch
 import glob
 import json
@@ -42,16 +45,23 @@ def is_setup(step):
     return text.startswith("apt-get ") or "scripts/build.sh" in text
 
 
-def substitute(text, matrix):
+BASE_SHA = "b" * 40  # github.event.pull_request.base.sha: checks out the base tree
+HEAD_SHA = "h" * 40
+SERVER_URL, REPOSITORY = "https://github.example", "owner/game"
+
+
+def substitute(text, matrix, context=None):
     def value(m):
         expr = m.group(1).strip()
         if expr.startswith("matrix.") and expr[len("matrix."):] in matrix:
             return str(matrix[expr[len("matrix."):]])
+        if context and expr in context:
+            return str(context[expr])
         fail(f"the test does not know the expression ${{{{ {expr} }}}} in the workflow")
     return re.sub(r"\$\{\{(.*?)\}\}", value, str(text))
 
 
-def condition(expr, failed, workspace):
+def condition(expr, failed, workspace, event="push"):
     """A step's or job's `if:` as GitHub evaluates it; `failed`: so far."""
     if expr is None:
         return not failed
@@ -61,8 +71,11 @@ def condition(expr, failed, workspace):
     value = True
     for term in (t.strip() for t in expr.split("&&")):
         hashed = re.fullmatch(r"hashFiles\('([^']+)'\) != ''", term)
+        event_is = re.fullmatch(r"github\.event_name == '([a-z_]+)'", term)
         if term in ("always()", "!cancelled()"):
             continue  # nothing is cancelled here
+        elif event_is:
+            value = value and event == event_is.group(1)
         elif term == "success()":
             value = value and not failed
         elif term == "failure()":
@@ -80,9 +93,17 @@ def condition(expr, failed, workspace):
 class Run:
     """One run of the workflow on a copy of `tree`."""
 
-    def __init__(self, name, tree):
+    def __init__(self, name, tree, base_tree=None):
+        """`base_tree`: a pull request's target (then the event is pull_request)."""
         self.root = os.path.join(tmp, name)
         self.tree = tree
+        self.base_tree = base_tree
+        self.event = "pull_request" if base_tree else "push"
+        self.context = {"github.event_name": self.event}
+        if base_tree:
+            self.context.update({"github.event.pull_request.base.sha": BASE_SHA,
+                                 "github.event.pull_request.head.sha": HEAD_SHA})
+        self.summaries = {}  # job id -> what its steps wrote to $GITHUB_STEP_SUMMARY
         self.artifacts = os.path.join(self.root, "artifacts")
         self.sarif_uploads = []
         self.job_failed = {}  # job id -> whether any instance failed
@@ -90,9 +111,12 @@ class Run:
 
     def uses(self, step, workspace, matrix):
         action = step["uses"].split("@")[0]
-        args = {k: substitute(v, matrix) for k, v in (step.get("with") or {}).items()}
+        args = {k: substitute(v, matrix, self.context) for k, v in (step.get("with") or {}).items()}
         if action == "actions/checkout":
-            shutil.copytree(self.tree, workspace, dirs_exist_ok=True)
+            if args.get("ref", BASE_SHA) != BASE_SHA:
+                fail(f"the test checks out the base SHA or the head, not {args['ref']}")
+            tree = self.base_tree if "ref" in args else self.tree
+            shutil.copytree(tree, os.path.join(workspace, args.get("path", "")), dirs_exist_ok=True)
             return True
         if action == "actions/upload-artifact":
             files = [f for p in args["path"].split("\n") if p.strip()
@@ -106,6 +130,12 @@ class Run:
             return True
         if action == "actions/download-artifact":
             names = sorted(os.listdir(self.artifacts)) if os.path.isdir(self.artifacts) else []
+            if "name" in args:  # one artifact, into the workspace
+                if args["name"] not in names:
+                    return False
+                shutil.copytree(os.path.join(self.artifacts, args["name"]), workspace,
+                                dirs_exist_ok=True)
+                return True
             for name in fnmatch.filter(names, args["pattern"]):
                 merge = args.get("merge-multiple", "").lower() == "true"
                 target = workspace if merge else os.path.join(workspace, name)
@@ -125,7 +155,7 @@ class Run:
         failed = False
         for i, step in enumerate(job["steps"]):
             name = step.get("name") or step.get("uses") or step["run"].split("\n")[0]
-            if not condition(step.get("if"), failed, workspace):
+            if not condition(step.get("if"), failed, workspace, self.event):
                 self.step_log.append((job_id, matrix, name, "skipped"))
                 continue
             if "uses" in step:
@@ -135,12 +165,22 @@ class Run:
             else:
                 script = os.path.join(self.root, f"{os.path.basename(workspace)}-step{i}.sh")
                 with open(script, "w") as f:
-                    f.write(substitute(step["run"], matrix).replace("/opt/tierlint", opt))
+                    f.write(substitute(step["run"], matrix, self.context)
+                            .replace("/opt/tierlint", opt))
+                summary = workspace + ".summary.md"
                 env = dict(os.environ, GITHUB_WORKSPACE=workspace,
-                           XDG_CACHE_HOME=os.path.join(self.root, "cache"))
+                           XDG_CACHE_HOME=os.path.join(self.root, "cache"),
+                           GITHUB_STEP_SUMMARY=summary, GITHUB_SERVER_URL=SERVER_URL,
+                           GITHUB_REPOSITORY=REPOSITORY, GITHUB_EVENT_NAME=self.event)
+                env.update({k: substitute(v, matrix, self.context)
+                            for k, v in (step.get("env") or {}).items()})
                 env.pop("NO_COLOR", None)
-                proc = subprocess.run(["bash", "-e", script], cwd=workspace, env=env,
+                cwd = os.path.join(workspace, step.get("working-directory", ""))
+                proc = subprocess.run(["bash", "-e", script], cwd=cwd, env=env,
                                       capture_output=True, text=True, timeout=600)
+                if os.path.isfile(summary):
+                    with open(summary) as f:
+                        self.summaries[job_id] = f.read()
                 ok = proc.returncode == 0
                 if not ok:
                     print(f"({self.root}: {job_id} {matrix} '{name}' exited {proc.returncode}; "
@@ -163,7 +203,7 @@ class Run:
             job = jobs[job_id]
             done.append(job_id)
             needs_failed = any(self.job_failed.get(n) is not False for n in _needs(job))
-            if not condition(job.get("if"), needs_failed, self.root):
+            if not condition(job.get("if"), needs_failed, self.root, self.event):
                 self.job_failed[job_id] = None  # skipped: jobs that need it are skipped too
                 continue
             strategy = job.get("strategy") or {}
@@ -242,10 +282,50 @@ check(broken.job_failed.get("report") is True,
 
 # --- Nothing wrong: green, and the SARIF is still uploaded.
 good = Run("clean", clean).run()
-check(good.job_failed == {"tierlint": False, "report": False},
-      f"a clean tree passes every job: {good.job_failed} {good.step_log}")
+check(good.job_failed == {"tierlint": False, "report": False, "diff": None},
+      f"a clean tree passes every job, a push has no pull-request diff: "
+      f"{good.job_failed} {good.step_log}")
 check(len(good.sarif_uploads) == 1, "a clean run uploads its SARIF")
 check(not any(status == "skipped" for _, _, _, status in good.step_log),
       f"a clean run runs every step: {good.step_log}")
+
+
+# --- A pull request that makes a shader slower: the diff is in the job summary, the job red.
+slower_tree = os.path.join(tmp, "slower-tree")
+shutil.copytree(clean, slower_tree)
+SLOWER = "shaders/brdf/low_tier_lut.frag"
+with open(os.path.join(slower_tree, SLOWER)) as f:
+    source = f.read()
+anchor = "  gl_FragColor = vec4(direct + indirect, 1.0);\n"
+if anchor not in source:
+    fail(f"{SLOWER} no longer has the line the test adds its math before: {anchor!r}")
+sheen = "  direct *= exp2(sin(NoL * 6.0)) * inversesqrt(RoL + 0.5) * log2(warpedRoL + 2.0);\n"
+with open(os.path.join(slower_tree, SLOWER), "w") as f:
+    f.write(source.replace(anchor, sheen + anchor, 1))
+pr = Run("pull-request", slower_tree, base_tree=clean).run()
+check(pr.job_failed == {"tierlint": False, "report": False, "diff": True},
+      f"a slower shader turns only the diff job red: {pr.job_failed} {pr.step_log}")
+summary = pr.summaries.get("diff", "")
+check("| shader | GPU | cycles |" in summary and f"`{SLOWER}`" in summary,
+      f"the job summary has the Markdown diff with the slower shader's rows:\n{summary[:2000]}")
+check(f"({SERVER_URL}/{REPOSITORY}/blob/{HEAD_SHA}/{SLOWER})" in summary,
+      f"its shader cells link to the pull request's head commit:\n{summary[:2000]}")
+check(os.path.isfile(os.path.join(pr.artifacts, "tierlint-diff", "tierlint-diff.md")),
+      "the Markdown diff is uploaded as an artifact too")
+try:
+    import markdown
+    page = markdown.markdown(summary, extensions=["tables"])
+    rows = re.findall(r"<tr>\s*<td[^>]*>(.*?)</td>\s*<td[^>]*>(.*?)</td>", page, re.S)
+    check(any(SLOWER in cell for cell, _ in rows),
+          f"the summary renders as a table with a row for {SLOWER}:\n{page[:2000]}")
+except ImportError:
+    print("(no python3-markdown: the summary's rendering is not checked)")
+
+# --- A pull request that changes no shader: the diff job is green and says so.
+same = Run("pull-request-unchanged", clean, base_tree=clean).run()
+check(same.job_failed == {"tierlint": False, "report": False, "diff": False},
+      f"an unchanged tree passes the diff job: {same.job_failed} {same.step_log}")
+check("No regression" in same.summaries.get("diff", ""),
+      f"its job summary says there is no regression:\n{same.summaries.get('diff', '')[:1000]}")
 
 finish("the documented GitHub Actions workflow, run step by step")
