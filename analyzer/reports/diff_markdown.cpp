@@ -184,7 +184,7 @@ std::string DiffMarkdown(const ReportDiff& diff, const MarkdownOptions& options)
     out += diff.regressed == 0 ? "✅ **No regression**"
                                : "❌ **" + std::to_string(diff.regressed) + " regression(s)**";
   else
-    out += "**" + std::to_string(slower.size()) + " slower**";
+    out += "**" + std::to_string(slower.size()) + " slower** (variant × GPU)";
   out += " · " + std::to_string(diff.variants_compared) + " variant(s) of " +
          std::to_string(diff.files_compared) + " shader(s) compared on " +
          std::to_string(diff.models_compared) + " GPU model(s)";
@@ -193,8 +193,9 @@ std::string DiffMarkdown(const ReportDiff& diff, const MarkdownOptions& options)
   if (!diff.fail_on.empty()) gates.push_back("new findings at " + diff.fail_on + " or above");
   if (!gates.empty()) out += " · gate: " + Joined(gates, ", ");
   out += "\n\n";
-  out += "- over budget now: " + std::to_string(over_budget.size()) + " new shader variant(s), " +
-         std::to_string(over_budget_now) + " that met every budget before\n";
+  out += "- over a tier budget now: " + std::to_string(over_budget.size()) +
+         " new shader variant(s), " + std::to_string(over_budget_now) +
+         " variant(s) on a GPU whose budget they met before\n";
   out += "- findings: " + std::to_string(new_findings) + " new, " + std::to_string(fixed_findings) +
          " fixed, " + std::to_string(moved_findings) + " moved\n";
   out += "- shaders: " + std::to_string(added.size()) + " added or compiling now, " +
@@ -222,17 +223,21 @@ std::string DiffMarkdown(const ReportDiff& diff, const MarkdownOptions& options)
         "summed over every shader variant × GPU model both reports cost.\n\n";
   }
 
-  if (!slower.empty() || !over_budget.empty() || !failing.empty()) {
+  if (!slower.empty() || !over_budget.empty() || !failing.empty() || over_budget_now > 0) {
     out += gated ? "### Regressions\n\n" : "### Slower\n\n";
     if (!slower.empty()) out += CostTable(slower, links) + "\n";
     for (const InputDiff* input : over_budget)
       out += "- " + links.To(Code(input->label), input->file, 0) +
              (input->kind == Kind::kAdded ? " is new" : " compiles now") + " and over budget on " +
              Text(Joined(input->over_budget)) + (input->regressed ? " ❗" : "") + "\n";
+    for (const InputDiff& input : diff.inputs)
+      if (!input.over_budget_now.empty())
+        out += "- " + links.To(Code(input.label), input.file, 0) + " is over budget now on " +
+               Text(Joined(input.over_budget_now)) + " (it met the budget before)\n";
     for (const InputDiff* input : failing)
       out += "- " + links.To(Code(input->label), input->file, 0) +
              " compiled before and fails now" + (input->regressed ? " ❗" : "") + "\n";
-    if (!over_budget.empty() || !failing.empty()) out += "\n";
+    if (!over_budget.empty() || !failing.empty() || over_budget_now > 0) out += "\n";
   }
   if (!others.empty())
     out += Details(std::to_string(others.size()) + " other cost change(s)" +
