@@ -73,6 +73,9 @@ debootstrap --variant=minbase bookworm "$chroot_dir" "$mirror" >"$log_dir/deboot
   { tail -20 "$log_dir/debootstrap.log" >&2; exit 1; }
 echo "fresh-machine-check: debootstrap took $((SECONDS - step_start)) s"
 cp /etc/resolv.conf "$chroot_dir/etc/resolv.conf"
+# What the Debian installer (and a container runtime) writes and debootstrap
+# does not: without localhost, selenium cannot reach chromedriver.
+printf '127.0.0.1\tlocalhost\n::1\t\tlocalhost ip6-localhost ip6-loopback\n' >"$chroot_dir/etc/hosts"
 mount_into proc -t proc proc
 # Terminals (apt, the tests' pty checks): a devpts of the chroot's own, whose
 # ptmx /dev/ptmx must lead to; and Chromium's shared memory.
