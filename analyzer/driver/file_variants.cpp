@@ -30,52 +30,42 @@ std::vector<AnalyzedInput> AnalyzeFileVariants(const std::string& path, const Ru
   }
   for (const std::string& text : options.variant_axes)
     AddUserAxis(ParseVariantAxis(text, "command line"), &axes);
-  auto variants = ExpandVariants(axes, options.max_variants);
-  if (!variants) {
+  // The file fails as a whole: one entry with the error, no variants.
+  const auto fail = [&](const std::string& where, const std::string& message) {
     failed.file = path;
     failed.stage = file.stage;
-    failed.diagnostics.push_back({Severity::kError, {path}, variants.error()});
+    failed.diagnostics.push_back({Severity::kError, {where}, message});
     out.push_back(std::move(failed));
-    return out;
-  }
+    return std::move(out);
+  };
+  auto variants = ExpandVariants(axes, options.max_variants);
+  if (!variants) return fail(path, variants.error());
   // A config is part of the tree under review (a pull request can change it):
   // the files it names must lie under the include root or the config's own
   // folder, like an #include. What the command line names is the workflow's
   // choice and is not checked.
   const std::string include_root = IncludeRootFor(path, options.input);
   const std::string config_folder = std::filesystem::path(config.path).parent_path().string();
-  const auto outside_root = [&](const std::string& named, const std::string& key) {
-    if (IsWithinFolder(named, include_root) ||
-        IsWithinFolder(named, config_folder.empty() ? "." : config_folder))
-      return false;
-    failed.file = path;
-    failed.stage = file.stage;
-    failed.diagnostics.push_back({Severity::kError,
-                                  {config.path},
-                                  "its \"" + key + "\" names '" + named +
-                                      "', outside the include root '" + include_root +
-                                      "' and the config's folder (--include-root sets the root)"});
-    out.push_back(std::move(failed));
-    return true;
+  const auto inside_tree = [&](const std::string& named) {
+    return IsWithinFolder(named, include_root) ||
+           IsWithinFolder(named, config_folder.empty() ? "." : config_folder);
+  };
+  const auto outside_message = [&](const std::string& named, const std::string& key) {
+    return "its \"" + key + "\" names '" + named + "', outside the include root '" + include_root +
+           "' and the config's folder (--include-root sets the root)";
   };
   for (const std::string& dir : config.include_dirs)
-    if (outside_root(dir, "include_dirs")) return out;
+    if (!inside_tree(dir)) return fail(config.path, outside_message(dir, "include_dirs"));
   // The config's preamble files go before the command line's (project-wide
   // first, then what this run adds).
   std::vector<CompileOptions::PreambleFile> config_preamble;
   for (const std::string& preamble_file : config.preamble_files) {
-    if (outside_root(preamble_file, "preamble")) return out;
+    if (!inside_tree(preamble_file))
+      return fail(config.path, outside_message(preamble_file, "preamble"));
     std::optional<std::string> text = ReadFile(preamble_file);
-    if (!text) {
-      failed.file = path;
-      failed.stage = file.stage;
-      failed.diagnostics.push_back(
-          {Severity::kError,
-           {config.path},
-           "cannot read the preamble file '" + preamble_file + "' named in its \"preamble\""});
-      out.push_back(std::move(failed));
-      return out;
-    }
+    if (!text)
+      return fail(config.path, "cannot read the preamble file '" + preamble_file +
+                                   "' named in its \"preamble\"");
     config_preamble.push_back({preamble_file, std::move(*text)});
   }
   std::unordered_map<uint64_t, int> first_with_text;

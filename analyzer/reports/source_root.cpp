@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/paths.h"
+
 namespace tierlint {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool IsUnder(const fs::path& path, const fs::path& root) {
-  auto [r, p] = std::mismatch(root.begin(), root.end(), path.begin(), path.end());
-  return r == root.end();
-}
 
 void Remember(std::vector<std::string>* list, const std::string& path) {
   if (std::find(list->begin(), list->end(), path) == list->end()) list->push_back(path);
@@ -46,7 +43,7 @@ std::string SourceRoot::Find(const std::string& report_path, std::string* why) {
     return "";
   }
   const fs::path real = fs::canonical(candidate, ec);
-  if (ec || !IsUnder(real, fs::path(real_))) {
+  if (ec || !IsWithinFolder(real, real_)) {
     Remember(&outside_, report_path);
     if (why) *why = "not embedded: outside the source root";
     return "";
