@@ -6,6 +6,7 @@
 
 #include "core/file_io.h"
 #include "driver/output_file.h"
+#include "reports/report_tools.h"
 
 namespace tierlint {
 namespace {
@@ -39,13 +40,6 @@ Json FindingOnModel(const Json& finding, const std::string& id) {
   entry["data"] = every_model ? data : data.value(id, Json::object());
   entry["fingerprint"] = finding["fingerprint"];
   return entry;
-}
-
-std::string InputLabel(const Json& input) {
-  std::string label = input["file"].get<std::string>();
-  const std::string variant = input["variant"].value("name", "");
-  if (!variant.empty()) label += " [" + variant + "]";
-  return label;
 }
 
 // What a dashboard shows per model without reading its file: how many inputs

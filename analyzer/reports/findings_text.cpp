@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/file_io.h"
+#include "reports/report_tools.h"
 #include "reports/source_root.h"
 
 namespace tierlint {
@@ -81,10 +82,8 @@ std::string RenderFindings(const Json& report, bool color, SourceRoot* sources) 
       if (g.at("budget").is_null() || !g.value("unsupported", Json(nullptr)).is_null()) continue;
       const double share = g.at("budget").at("frame_share").get<double>();
       auto& worst = worst_by_tier[g.at("tier").get<std::string>()];
-      std::string label = input.at("file").get<std::string>();
-      const std::string variant = input.at("variant").at("name").get<std::string>();
-      if (!variant.empty()) label += " [" + variant + "]";
-      if (share > worst.first) worst = {share, label + " on " + g.at("id").get<std::string>()};
+      if (share > worst.first)
+        worst = {share, InputLabel(input) + " on " + g.at("id").get<std::string>()};
     }
   }
   out << files.size() << " file(s), " << variants << " variant(s)";

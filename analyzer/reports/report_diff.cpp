@@ -6,16 +6,10 @@
 #include <tuple>
 
 #include "core/diagnostic.h"
+#include "reports/report_tools.h"
 
 namespace tierlint {
 namespace {
-
-std::string Label(const Json& input) {
-  std::string label = input["file"].get<std::string>();
-  const std::string variant = input["variant"]["name"].get<std::string>();
-  if (!variant.empty()) label += " [" + variant + "]";
-  return label;
-}
 
 std::vector<std::string> ModelIds(const Json& report) {
   std::vector<std::string> ids;
@@ -117,8 +111,8 @@ ReportDiff DiffReports(const Json& old_report, const Json& new_report, const Dif
   // threshold, any change without one.
   const double threshold = gated ? options.fail_above : 0;
   std::map<std::string, const Json*> old_inputs, new_inputs;
-  for (const Json& i : old_report["inputs"]) old_inputs[Label(i)] = &i;
-  for (const Json& i : new_report["inputs"]) new_inputs[Label(i)] = &i;
+  for (const Json& i : old_report["inputs"]) old_inputs[InputLabel(i)] = &i;
+  for (const Json& i : new_report["inputs"]) new_inputs[InputLabel(i)] = &i;
   // A model in one report only has nothing to compare with: said, not skipped
   // silently (the later run may have dropped the GPU a regression was on).
   const std::vector<std::string> old_models = ModelIds(old_report);

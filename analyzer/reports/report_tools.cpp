@@ -49,6 +49,13 @@ std::vector<Diagnostic> DiagnosticsOf(const Json& list) {
 
 }  // namespace
 
+std::string InputLabel(const Json& input) {
+  std::string label = input.at("file").get<std::string>();
+  const std::string variant = input.at("variant").value("name", "");
+  if (!variant.empty()) label += " [" + variant + "]";
+  return label;
+}
+
 std::vector<Diagnostic> ReportDiagnostics(const Json& report) {
   std::vector<Diagnostic> out = DiagnosticsOf(report.value("diagnostics", Json::array()));
   for (Diagnostic& diagnostic : InputDiagnostics(report)) out.push_back(std::move(diagnostic));

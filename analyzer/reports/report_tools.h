@@ -14,6 +14,10 @@ namespace tierlint {
 
 Result<Json> ReadReport(const std::string& path);
 
+// "file" or "file [VARIANT]": how an input of a report is named in every
+// text, table and summary.
+std::string InputLabel(const Json& input);
+
 // The diagnostics the run that made `report` printed, in its order: the run's
 // own, then each file's, given once per file with a note naming the variants
 // when only some of them gave it.

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/format.h"
+#include "reports/report_tools.h"
 
 namespace tierlint {
 namespace {
@@ -11,14 +12,6 @@ namespace {
 std::string Pad(const std::string& s, size_t width, bool right = false) {
   if (s.size() >= width) return s;
   return right ? std::string(width - s.size(), ' ') + s : s + std::string(width - s.size(), ' ');
-}
-
-std::string InputLabel(const Json& input) {
-  std::string label = input.at("file").get<std::string>();
-  const Json& variant = input.at("variant");
-  if (!variant.at("name").get<std::string>().empty())
-    label += " [" + variant.at("name").get<std::string>() + "]";
-  return label;
 }
 
 char BoundLetter(const std::string& bound) {
