@@ -15,7 +15,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(TIERLINT_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(TIERLINT_BUILD_BENCH "Build the Google Benchmark stages" OFF)
+option(TIERLINT_BUILD_BENCH "Build the benchmarks (bench/speed.py, the Google Benchmark stages)" OFF)
 option(TIERLINT_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(TIERLINT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 

@@ -16,6 +16,7 @@
 #include "calibration/text_report.h"
 #include "core/file_io.h"
 #include "core/paths.h"
+#include "core/stage_times.h"
 #include "driver/cache.h"
 #include "driver/exit_status.h"
 #include "driver/output_file.h"
@@ -172,7 +173,10 @@ struct CommandRun {
   std::unique_ptr<RunPlan> plan;
   RunResult result;
 };
+bool g_time_stages = false;  // a run asked for --time-stages
+
 std::optional<CommandRun> PlanAndRun(const CommonArgs& args, bool lint) {
+  g_time_stages |= args.time_stages;
   RunRequest request;
   if (!ToRequest(args, lint, &request)) return std::nullopt;
   auto plan = PlanRun(request);
@@ -213,6 +217,7 @@ int RunAnalyze(const CommonArgs& args, const std::string& format, const std::str
   auto run = PlanAndRun(args, /*lint=*/false);
   if (!run) return kExitBadInput;
   const Json& report = run->result.report;
+  const StageTimer timer(RunStage::kOutput);
   std::string text;
   if (format == "json")
     text = Dump(report);
@@ -315,6 +320,7 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
   if (!run) return kExitBadInput;
   RunResult& result = run->result;
   if (findings_baseline) FilterBaselineFindings(&result.report, *findings_baseline);
+  std::optional<StageTimer> output_timer(RunStage::kOutput);
   std::string text;
   if (lint.format == "json")
     text = Dump(result.report);
@@ -323,8 +329,13 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
   else
     text = RenderFindings(result.report, UseColor(lint.color));
   if (!WriteOutput(lint.output, text)) return kExitBadInput;
+  output_timer.reset();
   if (result.bad_input) return kExitBadInput;
   return FindingsExitStatus(result.report, EffectiveFailOn(lint.fail_on, run->plan->fail_on));
+}
+
+void PrintStageTimesIfAsked() {
+  if (g_time_stages) std::cerr << "tierlint: " << FormatStageTimes(CurrentStageTotals());
 }
 
 int ListRules(const std::string& format) {

@@ -38,6 +38,7 @@ struct CommonArgs {
   bool no_cache = false;
   std::string shard;
   bool quiet = false;
+  bool time_stages = false;  // --time-stages: where the time went, on stderr
 };
 
 struct LintArgs {
@@ -123,5 +124,9 @@ int RunModels(const std::string& models_dir, const std::string& format);
 
 // `calibrate`: a model against a compiler's statistics; --fit proposes numbers.
 int RunCalibrate(CalibrateArgs args);
+
+// After a command that analyzed shaders with --time-stages: the time by
+// stage (core/stage_times.h) on stderr.
+void PrintStageTimesIfAsked();
 
 }  // namespace tierlint

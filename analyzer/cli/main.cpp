@@ -78,6 +78,8 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
   cmd->add_flag("--no-cache", args->no_cache, "Do not read or write the result cache");
   cmd->add_option("--shard", args->shard, "K/N: analyze the K-th of N deterministic shards");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
+  cmd->add_flag("--time-stages", args->time_stages,
+                "Print the CPU time of each stage of the run on stderr");
 }
 
 }  // namespace
@@ -310,6 +312,10 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
+  // Printed when the command returns, whichever it was.
+  struct StageTimesAtEnd {
+    ~StageTimesAtEnd() { PrintStageTimesIfAsked(); }
+  } stage_times_at_end;
   if (*analyze_cmd) return RunAnalyze(analyze, analyze_format, analyze_output);
   if (*report_cmd) {
     if (report_format == "html") {

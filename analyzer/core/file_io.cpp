@@ -1,17 +1,22 @@
 #include "core/file_io.h"
 
-#include <fstream>
+#include <cstdio>
 #include <sstream>
 
 namespace tierlint {
 
+// stdio rather than an ifstream into a stringstream: a run reads every input
+// and include for its cache key, and the stream copy cost more than the hash.
 std::optional<std::string> ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in && !in.eof()) return std::nullopt;
-  return bytes.str();
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) return std::nullopt;
+  std::string bytes;
+  char buffer[65536];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;) bytes.append(buffer, n);
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) return std::nullopt;
+  return bytes;
 }
 
 std::vector<std::string> ReadLines(const std::string& path) {

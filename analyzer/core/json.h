@@ -22,6 +22,16 @@ inline Json Number(double value) {
   return std::round(value * 1000.0) / 1000.0;
 }
 
+// `object[key]` when `object` has it, else an empty array: a reference, where
+// `object.value(key, Json::array())` would copy the member (a report's
+// "inputs" is megabytes).
+inline const Json& ArrayMember(const Json& object, const char* key) {
+  static const Json kEmpty = Json::array();
+  if (!object.is_object()) return kEmpty;
+  const auto it = object.find(key);
+  return it == object.end() ? kEmpty : *it;
+}
+
 // Where a JSON text stopped parsing, in the terms an editor shows (nlohmann
 // reports a byte offset), and what nlohmann said about it.
 struct JsonSyntaxError {

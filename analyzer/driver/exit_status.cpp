@@ -13,7 +13,7 @@ std::string EffectiveFailOn(const std::string& flag, const std::string& config) 
 
 int FindingsExitStatus(const Json& report, const std::string& fail_on) {
   if (fail_on == "never") return kExitOk;
-  for (const Json& f : report.value("findings", Json::array()))
+  for (const Json& f : ArrayMember(report, "findings"))
     if (SeverityRank(f["severity"].get<std::string>()) >= SeverityRank(fail_on))
       return kExitFindings;
   return kExitOk;

@@ -98,7 +98,7 @@ std::vector<ReportFile> PerModelReports(const Json& report) {
   index["schema"] = {{"name", kIndexName}, {"version", 1}};
   index["tool"] = report["tool"];
   index["models"] = Json::array();
-  const Json& all_findings = report.value("findings", Json::array());
+  const Json& all_findings = ArrayMember(report, "findings");
   for (size_t m = 0; m < report["models"].size(); ++m) {
     const Json& model = report["models"][m];
     const std::string id = model["id"].get<std::string>();

@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <atomic>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "core/diagnostic_json.h"
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "core/stage_times.h"
 #include "cost/cost_engine.h"
 #include "driver/cache.h"
 #include "driver/file_result.h"
 #include "findings/finding_set.h"
+#include "frontend/isolated_compiler.h"
 #include "reports/report_tools.h"
 #include "reports/score_json.h"
 
@@ -20,6 +23,7 @@ namespace tierlint {
 ResolvedInputs ResolveInputs(const std::vector<std::string>& paths,
                              const std::vector<std::string>& excludes,
                              const std::optional<LintConfig>& config, bool stage_given) {
+  const StageTimer timer(RunStage::kCollectInputs);
   ResolvedInputs out;
   out.files = CollectInputs(paths, &out.diagnostics, excludes, stage_given);
   out.config_of_file.assign(out.files.size(), 0);
@@ -95,6 +99,28 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
   return j.dump();
 }
 
+// Each compile worker would build glslang's built-in tables for the languages
+// of the inputs it gets (60-150 ms each): the spawner builds them once, before
+// it forks the workers, which share them. A cached input is read here too:
+// reading is cheap beside one table.
+void WarmUpWorkers(CompilerPool& pool, const std::vector<size_t>& work,
+                   const std::vector<std::string>& files,
+                   const std::vector<const LintConfig*>& file_configs, const InputOptions& input) {
+  const StageTimer timer(RunStage::kWarmUp);
+  std::set<BuiltInTablesKey> keys;
+  for (size_t i : work) {
+    LoadedFile file;
+    AnalyzedInput failed;
+    if (!LoadInput(files[i], input, &file, &failed)) continue;
+    CompileOptions compile = input.compile;
+    if (!compile.glsl_version) compile.glsl_version = file_configs[i]->glsl_version;
+    for (const BuiltInTablesKey& key :
+         BuiltInTablesFor({files[i], file.source, file.stage, file.kind}, compile))
+      keys.insert(key);
+  }
+  pool.WarmUp({keys.begin(), keys.end()});
+}
+
 }  // namespace
 
 RunResult Run(const RunOptions& options, const ModelSet& models,
@@ -158,12 +184,15 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   auto worker = [&] {
     for (size_t w = next++; w < work.size(); w = next++) {
       const size_t i = work[w];
+      std::optional<StageTimer> reading(RunStage::kReadInputs);
       const std::optional<std::string> bytes = ReadFile(files[i]);
       const bool ok = bytes.has_value();
       const std::string key = HashHex(fingerprint + "\n" + config_text[i] + "\n" + files[i] + "\n" +
                                       std::to_string(i) + "\n" + bytes.value_or(""));
+      reading.reset();
       bool hit = false;
       if (ok && cache.enabled()) {
+        const StageTimer timer(RunStage::kCacheLoad);
         if (auto cached = cache.Load(key)) {
           try {
             FileResult r = FileResultFromJson(*cached);
@@ -183,20 +212,28 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
         }
       }
       if (!hit) {
-        results[i] =
-            ProcessFile(files[i], i, options, models, selected, baseline_scores, *file_configs[i]);
+        {
+          const StageTimer timer(RunStage::kAnalysisAndScore);
+          results[i] = ProcessFile(files[i], i, options, models, selected, baseline_scores,
+                                   *file_configs[i]);
+        }
         // A crash or a timeout depends on --timeout and the machine's load: not cached.
         const bool faulted =
             std::any_of(results[i].entries.begin(), results[i].entries.end(), [](const Json& e) {
               return e.value("status", "") == "crashed" || e.value("status", "") == "timeout";
             });
-        if (ok && cache.enabled() && !faulted) cache.Store(key, FileResultToJson(results[i]));
+        if (ok && cache.enabled() && !faulted) {
+          const StageTimer timer(RunStage::kCacheStore);
+          cache.Store(key, FileResultToJson(results[i]));
+        }
       }
       const size_t finished = ++done;
       if (options.progress) options.progress(finished, work.size(), files[i]);
     }
   };
   const size_t jobs = std::max<size_t>(1, std::min<size_t>(options.jobs, work.size()));
+  if (jobs > 1 && options.input.compile.isolation)
+    WarmUpWorkers(*options.input.compile.isolation, work, files, file_configs, options.input);
   if (jobs <= 1) {
     worker();
   } else {
@@ -205,6 +242,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
     for (std::thread& t : threads) t.join();
   }
 
+  const StageTimer timer(RunStage::kReport);
   Json report;
   report["schema"] = {{"name", "tierlint-report"}, {"version", 1}};
   report["tool"] = {{"name", "tierlint"}, {"version", TIERLINT_VERSION}};

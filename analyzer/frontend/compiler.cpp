@@ -1,5 +1,6 @@
 #include "frontend/compiler.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <unordered_map>
@@ -19,10 +21,12 @@
 
 #include "core/file_io.h"
 #include "core/paths.h"
+#include "core/stage_times.h"
 #include "frontend/isolated_compiler.h"
 #include "frontend/lifting.h"
 #include "frontend/loop_unrolling.h"
 #include "frontend/macro_expansion.h"
+#include "frontend/optimizer_passes.h"
 
 namespace tierlint {
 namespace fs = std::filesystem;
@@ -294,6 +298,19 @@ bool LooksLikeVulkanGlsl(const std::string& source) {
   return std::regex_search(source, kVulkan);
 }
 
+// True when nothing in an OpenGL GLSL source is what Vulkan GLSL refuses: a
+// non-opaque uniform outside a block, gl_VertexID / gl_InstanceID, atomic
+// counters, subroutines. Such a source compiles to the same code for either
+// client, and is compiled for Vulkan: glslang builds its built-in symbol
+// tables once per (version, client) in a process, at 60-150 ms each, so one
+// client for the shaders that allow it halves that cost on a mixed tree. A
+// source this misjudges fails for Vulkan and is compiled for OpenGL after.
+bool PortableToVulkan(const std::string& source) {
+  static const std::regex kOpenGlOnly(
+      R"(\buniform\s+((lowp|mediump|highp|precise)\s+)*(bool|int|uint|float|double|[biud]?vec[234]|d?mat[234](x[234])?)\b|gl_VertexID|gl_InstanceID|atomic_uint|\bsubroutine\b)");
+  return !std::regex_search(source, kOpenGlOnly);
+}
+
 spv_target_env EnvForVersion(uint32_t version) {
   switch (version) {
     case 0x10000:
@@ -323,15 +340,20 @@ bool Optimize(std::vector<uint32_t>* words, bool hlsl, const std::string& path,
         if (level <= SPV_MSG_ERROR) messages += message;
       });
   if (hlsl) optimizer.RegisterLegalizationPasses();
-  optimizer.RegisterPerformancePasses();
+  optimizer.RegisterPassesFromFlags(CostPassFlags());
   std::vector<uint32_t> optimized;
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);
-  if (!optimizer.Run(words->data(), words->size(), &optimized, options)) {
-    diagnostics->push_back({Severity::kError, {path}, "spirv-opt failed: " + ValidUtf8(messages)});
-    return false;
+  {
+    const StageTimer timer(RunStage::kOptimizer);
+    if (!optimizer.Run(words->data(), words->size(), &optimized, options)) {
+      diagnostics->push_back(
+          {Severity::kError, {path}, "spirv-opt failed: " + ValidUtf8(messages)});
+      return false;
+    }
   }
   *words = std::move(optimized);
+  const StageTimer timer(RunStage::kLoopUnrolling);
   UnrollConstantTripLoops(words, EnvForVersion((*words)[1]));
   return true;
 }
@@ -506,6 +528,7 @@ std::optional<Diagnostic> CheckMacroExpansion(const CompileInput& input,
                                               const std::string& full_preamble) {
   if (options.max_macro_expansion == 0) return std::nullopt;
   if (text.find('#') == std::string::npos && full_preamble.empty()) return std::nullopt;
+  const StageTimer timer(RunStage::kMacroBound);
   std::vector<MacroSourceText> texts{{"", full_preamble}, {input.path, text}};
   Includer includer(input.path, options);
   constexpr size_t kMostFiles = 256;
@@ -544,8 +567,12 @@ GlslangAttempt RunGlslang(const CompileInput& input, const CompileOptions& optio
   const EShMessages messages =
       SetUpShader(shader, input, options, text, full_preamble, target, hlsl, strings);
   Includer includer(input.path, options);
-  const bool parsed = shader.parse(GetDefaultResources(), default_version.version,
-                                   default_version.profile, false, false, messages, includer);
+  bool parsed = false;
+  {
+    const StageTimer timer(RunStage::kGlslangParse);
+    parsed = shader.parse(GetDefaultResources(), default_version.version, default_version.profile,
+                          false, false, messages, includer);
+  }
   attempt.included = includer.included();
   ParseInfoLog(shader.getInfoLog(), input.path, input.source, &attempt.diagnostics);
   includer.ExplainFailures(&attempt.diagnostics);
@@ -559,6 +586,7 @@ GlslangAttempt RunGlslang(const CompileInput& input, const CompileOptions& optio
     attempt.ok = true;
     return attempt;
   }
+  const StageTimer timer(RunStage::kSpirvGeneration);
   glslang::TProgram program;
   program.addShader(&shader);
   if (!program.link(messages)) {
@@ -675,6 +703,7 @@ GlslangAttempt CompileLifted(const CompileInput& input, const CompileOptions& op
   GlslangAttempt verdict = RunGlslang(input, options, text, full_preamble, Target::kNone, false,
                                       DefaultVersionOf(language));
   if (!verdict.ok) return verdict;
+  std::optional<StageTimer> lifting_timer(RunStage::kLifting);
   std::vector<std::pair<std::string, int>> preamble_lines;
   if (include_line) preamble_lines.emplace_back("", 0);
   preamble_lines.insert(preamble_lines.end(), user.lines.begin(), user.lines.end());
@@ -697,6 +726,7 @@ GlslangAttempt CompileLifted(const CompileInput& input, const CompileOptions& op
                          auto it = preprocessed.files.find(name);
                          return it == preprocessed.files.end() ? nullptr : &it->second;
                        });
+  lifting_timer.reset();
   GlslangAttempt attempt =
       RunGlslang(input, options, lifted.text, "", Target::kOpenGl, false, DefaultVersion{});
   attempt.included = std::move(verdict.included);
@@ -793,8 +823,52 @@ PreparedSource PrepareSource(const CompileInput& input, const CompileOptions& op
   return p;
 }
 
+namespace {
+
+// The versions glslang has tables for (its MapVersionToIndex); any other
+// fails in the compile, not in a warm-up.
+bool GlslangKnowsVersion(int version, bool es) {
+  static const int kDesktop[] = {110, 120, 130, 140, 150, 330, 400, 410, 420, 430, 440, 450, 460};
+  if (es) return version == 100 || version == 300 || version == 310 || version == 320;
+  return version == 100 ||
+         std::find(std::begin(kDesktop), std::end(kDesktop), version) != std::end(kDesktop);
+}
+
+}  // namespace
+
+std::vector<BuiltInTablesKey> BuiltInTablesFor(const CompileInput& input,
+                                               const CompileOptions& options) {
+  if (input.kind != SourceKind::kGlsl) return {};
+  const PreparedSource prepared = PrepareSource(input, options);
+  const LanguageInfo& language = prepared.language;
+  const int version = language.version == 0 ? 100 : language.version;
+  const bool es = language.version == 0 || language.version == 100 || language.es;
+  if (!GlslangKnowsVersion(version, es)) return {};
+  const auto client = [](Target target) { return static_cast<uint8_t>(target); };
+  if (language.lifted)
+    return {{version, es, client(Target::kNone)},
+            {language.es ? 310 : 330, language.es, client(Target::kOpenGl)}};
+  const bool vulkan = LooksLikeVulkanGlsl(input.source) || PortableToVulkan(input.source);
+  return {{version, es, client(vulkan ? Target::kVulkan : Target::kOpenGl)}};
+}
+
+void BuildBuiltInTables(const std::vector<BuiltInTablesKey>& keys) {
+  InitializeFrontEnd();
+  for (const BuiltInTablesKey& key : keys) {
+    if (!GlslangKnowsVersion(key.version, key.es) || key.client > 2) continue;
+    CompileInput input;
+    input.path = "<built-in tables>";
+    input.stage = Stage::kFragment;
+    input.source = "#version " + std::to_string(key.version) +
+                   (key.es && key.version != 100 ? " es" : "") + "\nvoid main() {}\n";
+    const auto target = static_cast<Target>(key.client);
+    RunGlslang(input, CompileOptions{}, input.source, "", target, false, DefaultVersion{});
+  }
+}
+
 Result<std::string> Preprocess(const CompileInput& input, const CompileOptions& options) {
   if (options.isolation) return options.isolation->Preprocess(input, options);
+  const StageTimer timer(RunStage::kVariants);
   InitializeFrontEnd();
   if (input.kind == SourceKind::kSpirv) return Error{"SPIR-V has no preprocessor"};
   const bool hlsl = input.kind == SourceKind::kHlsl;
@@ -805,7 +879,13 @@ Result<std::string> Preprocess(const CompileInput& input, const CompileOptions& 
     return Error{FormatDiagnostic(*oversized)};
   glslang::TShader shader(ToGlslang(input.stage));
   const ShaderStrings strings(text, input.path);
-  const Target target = hlsl || LooksLikeVulkanGlsl(input.source) ? Target::kVulkan : Target::kNone;
+  // The client the compile tries first (below), so that both use the same
+  // built-in tables; a language that is lifted checks in its own (kNone).
+  Target target = Target::kNone;
+  if (hlsl || LooksLikeVulkanGlsl(input.source))
+    target = Target::kVulkan;
+  else if (!prepared.language.lifted)
+    target = PortableToVulkan(input.source) ? Target::kVulkan : Target::kOpenGl;
   const EShMessages messages =
       SetUpShader(shader, input, options, text, full_preamble, target, hlsl, strings);
   Includer includer(input.path, options);
@@ -858,7 +938,8 @@ CompiledShader Compile(const CompileInput& input, const CompileOptions& options)
     attempt = CompileLifted(input, options, text, full_preamble, user,
                             NeedsIncludeExtension(input.source), out.language);
   } else {
-    const bool vulkan_first = hlsl || LooksLikeVulkanGlsl(input.source);
+    const bool vulkan_first =
+        hlsl || LooksLikeVulkanGlsl(input.source) || PortableToVulkan(input.source);
     const DefaultVersion version = DefaultVersionOf(out.language);
     attempt = RunGlslang(input, options, text, full_preamble,
                          vulkan_first ? Target::kVulkan : Target::kOpenGl, hlsl, version);

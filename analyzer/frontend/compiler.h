@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -74,6 +75,29 @@ struct CompiledShader {
 
 // Process-wide glslang set-up; safe to call more than once.
 void InitializeFrontEnd();
+
+// What glslang builds its built-in symbol tables for: once per process for
+// each language version and client it compiles for, at 60-150 ms each (all
+// stages at once). A process that forks compile workers builds them first,
+// so that its workers share them (frontend/isolated_compiler.h WarmUp).
+struct BuiltInTablesKey {
+  int version = 100;
+  bool es = false;
+  uint8_t client = 0;  // 0: none (a check in the shader's own language), 1: OpenGL, 2: Vulkan
+  bool operator<(const BuiltInTablesKey& o) const {
+    return std::tie(version, es, client) < std::tie(o.version, o.es, o.client);
+  }
+  bool operator==(const BuiltInTablesKey& o) const {
+    return std::tie(version, es, client) == std::tie(o.version, o.es, o.client);
+  }
+};
+// The tables compiling `input` first needs (none for SPIR-V and HLSL, and none
+// for a version glslang does not know).
+std::vector<BuiltInTablesKey> BuiltInTablesFor(const CompileInput& input,
+                                               const CompileOptions& options);
+// Builds the tables of `keys` in this process, by compiling an empty shader
+// for each: nothing of a user's shader runs.
+void BuildBuiltInTables(const std::vector<BuiltInTablesKey>& keys);
 
 // Compiles in this process, or in options.isolation's workers when it is set.
 CompiledShader Compile(const CompileInput& input, const CompileOptions& options);

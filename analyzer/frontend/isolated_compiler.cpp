@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "core/hash.h"
+#include "core/stage_times.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define TIERLINT_ASAN 1
@@ -474,6 +475,33 @@ void LimitCpuForNextRequest(double timeout_seconds) {
   setrlimit(RLIMIT_CPU, &limit);
 }
 
+// Every reply of WorkerLoop ends with the worker's stage totals for that
+// request (core/stage_times.h), so `--time-stages` sees inside the workers;
+// the worker's time outside its stages (decoding, encoding) is the isolation's.
+constexpr size_t kStageTrailerBytes = sizeof(StageTotals::cpu_ns) + sizeof(StageTotals::calls);
+void AppendStageTrailer(const StageTotals& before, uint64_t request_ns, std::string* reply) {
+  StageTotals spent = StageTotalsSince(before, CurrentStageTotals());
+  uint64_t staged = 0;
+  for (uint64_t ns : spent.cpu_ns) staged += ns;
+  const auto isolation = static_cast<size_t>(RunStage::kIsolation);
+  if (request_ns > staged) spent.cpu_ns[isolation] += request_ns - staged;
+  const size_t at = reply->size();
+  reply->resize(at + kStageTrailerBytes);
+  std::memcpy(reply->data() + at, spent.cpu_ns.data(), sizeof spent.cpu_ns);
+  std::memcpy(reply->data() + at + sizeof spent.cpu_ns, spent.calls.data(), sizeof spent.calls);
+}
+// Takes the trailer off a worker's reply and adds it to this process's totals.
+bool TakeStageTrailer(std::string* reply) {
+  if (reply->size() < kStageTrailerBytes + 1) return false;
+  StageTotals spent;
+  const size_t at = reply->size() - kStageTrailerBytes;
+  std::memcpy(spent.cpu_ns.data(), reply->data() + at, sizeof spent.cpu_ns);
+  std::memcpy(spent.calls.data(), reply->data() + at + sizeof spent.cpu_ns, sizeof spent.calls);
+  reply->resize(at);
+  AddStageTotals(spent);
+  return true;
+}
+
 std::string HandleRequest(const WorkerContext& context, const std::string& request) {
   Operation op;
   CompileInput input;
@@ -504,6 +532,8 @@ void* WorkerLoop(void* arg) {
     LimitCpuForNextRequest(context.options.timeout_seconds);
     std::string reply;
     bool retire = false;
+    const StageTotals before = CurrentStageTotals();
+    const uint64_t start_ns = ThreadCpuNanoseconds();
     try {
       reply = HandleRequest(context, request);
     } catch (const std::exception& e) {
@@ -513,6 +543,7 @@ void* WorkerLoop(void* arg) {
       reply = w.Take();
       retire = true;
     }
+    AppendStageTrailer(before, ThreadCpuNanoseconds() - start_ns, &reply);
     if (SendFrame(context.fd, reply, Forever()) != Io::kOk || retire) break;
   }
   return nullptr;
@@ -622,6 +653,24 @@ int RecvFd(int socket, Clock::time_point deadline) {
       n = read(control, &command, 1);
     } while (n < 0 && errno == EINTR);
     if (n <= 0) _exit(0);
+    if (command == 'w') {  // build built-in tables, then say so
+      std::string keys;
+      if (RecvFrame(control, &keys, Forever()) != Io::kOk) _exit(0);
+      Reader r(keys);
+      std::vector<BuiltInTablesKey> tables(r.U32());
+      for (BuiltInTablesKey& key : tables) {
+        key.version = r.I32();
+        key.es = r.U8() != 0;
+        key.client = r.U8();
+      }
+      const uint64_t start_ns = ThreadCpuNanoseconds();
+      if (r.done()) BuildBuiltInTables(tables);
+      const uint64_t spent_ns = ThreadCpuNanoseconds() - start_ns;
+      char answer[1 + sizeof spent_ns] = {0};
+      std::memcpy(answer + 1, &spent_ns, sizeof spent_ns);
+      if (SendAll(control, answer, sizeof answer, Forever()) != Io::kOk) _exit(0);
+      continue;
+    }
     int pair[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) {
       SendFd(control, -1, 1);
@@ -748,6 +797,40 @@ CompilerPool::Stats CompilerPool::stats() const {
   return stats_;
 }
 
+bool CompilerPool::WarmUp(const std::vector<BuiltInTablesKey>& keys) {
+  if (keys.empty()) return true;
+  const StageTimer timer(RunStage::kIsolation);
+  std::lock_guard<std::mutex> lock(spawner_mutex_);
+  // No time limit: the keys are known versions (at most 21 x 3 tables of
+  // empty shaders), and a stale answer would confuse the next Spawn().
+  const auto deadline = Forever();
+  Writer w;
+  w.U32(static_cast<uint32_t>(keys.size()));
+  for (const BuiltInTablesKey& key : keys) {
+    w.I32(key.version);
+    w.U8(key.es ? 1 : 0);
+    w.U8(key.client);
+  }
+  const char command = 'w';
+  if (spawner_fd_ < 0 || SendAll(spawner_fd_, &command, 1, deadline) != Io::kOk ||
+      SendFrame(spawner_fd_, w.Take(), deadline) != Io::kOk)
+    return false;
+  // The spawner answers with a status byte and the CPU time it spent.
+  char answer[1 + sizeof(uint64_t)];
+  size_t got = 0;
+  while (got < sizeof answer) {
+    if (WaitFor(spawner_fd_, POLLIN, deadline) != Io::kOk) return false;
+    const ssize_t n = read(spawner_fd_, answer + got, sizeof answer - got);
+    if (n == 0 || (n < 0 && errno != EINTR)) return false;
+    if (n > 0) got += static_cast<size_t>(n);
+  }
+  StageTotals spent;
+  std::memcpy(&spent.cpu_ns[static_cast<size_t>(RunStage::kWarmUp)], answer + 1, sizeof(uint64_t));
+  spent.calls[static_cast<size_t>(RunStage::kWarmUp)] = 1;
+  AddStageTotals(spent);
+  return answer[0] == 0;
+}
+
 std::unique_ptr<CompilerPool::Worker> CompilerPool::Spawn(std::string* error) {
   std::lock_guard<std::mutex> lock(spawner_mutex_);
   const auto deadline = Clock::now() + std::chrono::seconds(10);
@@ -848,6 +931,7 @@ void CompilerPool::Retire(std::unique_ptr<Worker> worker, bool kill_first, int* 
 }
 
 CompilerPool::Reply CompilerPool::Call(const std::string& request) {
+  const StageTimer timer(RunStage::kIsolation);
   Reply reply;
   std::string error;
   std::unique_ptr<Worker> worker;
@@ -882,6 +966,10 @@ CompilerPool::Reply CompilerPool::Call(const std::string& request) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++stats_.out_of_memory;
     return reply;
+  }
+  if (io == Io::kOk && !TakeStageTrailer(&reply.body)) {
+    reply.body.clear();
+    reply.message = "the compile worker sent a malformed reply";
   }
   if (io == Io::kOk) {
     if (!reply.body.empty() && static_cast<uint8_t>(reply.body[0]) == kTagInternalError)

@@ -55,6 +55,12 @@ class CompilerPool {
   // the fault at once instead of running into it again.
   Result<std::string> Preprocess(const CompileInput& input, const CompileOptions& options);
 
+  // Has the spawner build glslang's built-in tables for `keys` before it
+  // forks more workers (frontend/compiler.h BuildBuiltInTables), so that they
+  // are built once for the run instead of once in each worker. Workers already
+  // running keep their own. Waits for the spawner; false if it did not answer.
+  bool WarmUp(const std::vector<BuiltInTablesKey>& keys);
+
   struct Stats {
     size_t requests = 0, crashes = 0, timeouts = 0, out_of_memory = 0, workers_started = 0;
   };

@@ -8,6 +8,7 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include "frontend/optimizer_passes.h"
 #include "ir/loops.h"
 #include "ir/spirv_reader.h"
 
@@ -124,7 +125,7 @@ int UnrollConstantTripLoops(std::vector<uint32_t>* words, spv_target_env env,
   optimizer.SetMessageConsumer(
       [](spv_message_level_t, const char*, const spv_position_t&, const char*) {});
   optimizer.RegisterPass(spvtools::CreateLoopUnrollPass(/*fully_unroll=*/true));
-  optimizer.RegisterPerformancePasses();
+  optimizer.RegisterPassesFromFlags(CostPassFlags());
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);
   std::vector<uint32_t> unrolled;

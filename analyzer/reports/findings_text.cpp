@@ -38,7 +38,7 @@ std::string RenderFindings(const Json& report, bool color, SourceRoot* sources) 
   const char* reset = color ? "\033[0m" : "";
   const char* green = color ? "\033[1;32m" : "";
   std::map<std::string, int> by_severity;
-  for (const Json& f : report.value("findings", Json::array())) {
+  for (const Json& f : ArrayMember(report, "findings")) {
     const std::string severity = f.at("severity").get<std::string>();
     ++by_severity[severity];
     const std::string file = f.at("file").get<std::string>();

@@ -34,7 +34,7 @@ bool OverItsBudget(const Json& gpu) {
 // The models whose tier budget the input's scores exceed, in report order.
 std::vector<std::string> OverBudget(const Json& input) {
   std::vector<std::string> models;
-  for (const Json& g : input.value("gpus", Json::array()))
+  for (const Json& g : ArrayMember(input, "gpus"))
     if (OverItsBudget(g)) models.push_back(g["id"].get<std::string>());
   return models;
 }

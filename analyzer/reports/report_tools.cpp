@@ -64,7 +64,7 @@ std::vector<Diagnostic> ReportDiagnostics(const Json& report) {
 
 std::vector<Diagnostic> InputDiagnostics(const Json& report) {
   std::vector<Diagnostic> out;
-  const Json inputs = report.value("inputs", Json::array());
+  const Json& inputs = ArrayMember(report, "inputs");
   for (size_t begin = 0; begin < inputs.size();) {
     // One file's variants are consecutive entries.
     size_t end = begin + 1;
@@ -75,7 +75,7 @@ std::vector<Diagnostic> InputDiagnostics(const Json& report) {
     std::vector<std::pair<std::string, std::vector<Diagnostic>>> per_variant;
     for (size_t i = begin; i < end; ++i)
       per_variant.emplace_back(inputs[i].value("variant", Json::object()).value("name", ""),
-                               DiagnosticsOf(inputs[i].value("diagnostics", Json::array())));
+                               DiagnosticsOf(ArrayMember(inputs[i], "diagnostics")));
     for (Diagnostic& diagnostic : DiagnosticsOnce(per_variant))
       out.push_back(std::move(diagnostic));
     begin = end;
@@ -84,7 +84,7 @@ std::vector<Diagnostic> InputDiagnostics(const Json& report) {
 }
 
 bool ReportHasFailures(const Json& report) {
-  for (const Json& input : report.value("inputs", Json::array()))
+  for (const Json& input : ArrayMember(report, "inputs"))
     if (input.value("status", "ok") != "ok") return true;
   return HasErrors(DiagnosticsOf(report.value("diagnostics", Json::array())));
 }
@@ -247,7 +247,7 @@ size_t FilterBaselineFindings(Json* report, const Json& baseline) {
   if (!report->contains("findings")) return 0;
   // Per known finding, the models it fired on then.
   std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> known;
-  for (const Json& f : baseline.value("findings", Json::array())) {
+  for (const Json& f : ArrayMember(baseline, "findings")) {
     auto& models = known[{f.value("rule", ""), f.value("file", ""), f.value("fingerprint", "")}];
     for (const Json& m : f.value("models", Json::array()))
       if (m.is_string()) models.insert(m.get<std::string>());

@@ -175,7 +175,7 @@ Json ToSarif(const Json& report, const SarifOptions& options) {
     rules.push_back(RuleDescriptor(info, {"correctness"}));
   }
   Json results = Json::array();
-  for (const Json& f : report.value("findings", Json::array())) {
+  for (const Json& f : ArrayMember(report, "findings")) {
     const std::string rule = f.at("rule").get<std::string>();
     std::string text = f.at("message").get<std::string>();
     for (const Json& note : f.at("notes")) text += "\n" + note.get<std::string>();

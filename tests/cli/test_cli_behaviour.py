@@ -382,4 +382,25 @@ check(rc == 0 and "## Why it costs on these GPUs" in text, "explain prints the d
 rc, _, _ = run("explain", "no-such-rule")
 check(rc == 2, "explain of an unknown rule exits 2")
 
-finish("CLI behaviour")
+finish("CLI behaviour")# --time-stages: where the time went, the compile workers' stages included, on
+# stderr only (the report is the same bytes), the exit status unchanged.
+vulkan = os.path.join(tmp, "stages.frag")
+with open(vulkan, "w") as f:
+    f.write("#version 450\nlayout(location = 0) out vec4 o;\nvoid main() { o = vec4(1.0); }\n")
+plain_rc, plain_out, _ = run("analyze", good, vulkan, "--no-cache", "-j2", "--format", "json")
+rc, out, err = run("analyze", good, vulkan, "--no-cache", "-j2", "--format", "json",
+                   "--time-stages")
+check(rc == plain_rc == 0 and out == plain_out,
+      f"--time-stages changes neither the report nor the exit status (rc {rc}, {plain_rc})")
+rows = {}
+for line in err.splitlines():
+    parts = line.split()
+    if "calls" in parts:
+        at = parts.index("calls")
+        rows[" ".join(parts[:at - 1])] = (int(parts[at - 1]), float(parts[at + 1]))
+check(rows.get("glslang parse", (0, 0))[0] >= 2 and rows.get("spirv-opt", (0, 0))[0] == 2,
+      f"the workers' stages come back: a parse and an optimizer run per file: {err!r}")
+check("analyses + scores + rules" in rows and "staged total" in err,
+      f"the parent's stages and the total are printed: {err!r}")
+
+

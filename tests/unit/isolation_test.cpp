@@ -110,6 +110,61 @@ TEST(IsolatedCompiler, IsSafeToCallFromManyThreads) {
   EXPECT_LE(pool->stats().workers_started, 2u);
 }
 
+TEST(IsolatedCompiler, BuiltInTablesAreChosenAsTheCompileWillNeedThem) {
+  const auto keys = [](const std::string& source) {
+    return BuiltInTablesFor({"x.frag", source, Stage::kFragment, SourceKind::kGlsl}, {});
+  };
+  using Key = std::vector<BuiltInTablesKey>;
+  const auto key = [](int version, bool es, uint8_t client) {
+    return Key{BuiltInTablesKey{version, es, client}};
+  };
+  // Vulkan GLSL, and OpenGL GLSL that Vulkan accepts too: one client for both.
+  EXPECT_EQ(keys("#version 450\nlayout(push_constant) uniform P { vec4 c; } p;\nvoid main() {}\n"),
+            key(450, false, 2));
+  EXPECT_EQ(keys("#version 450\nlayout(location = 0) out vec4 o;\nvoid main() { o = vec4(1); }\n"),
+            key(450, false, 2));
+  // What only OpenGL takes: a loose uniform, gl_VertexID.
+  EXPECT_EQ(keys("#version 450\nuniform highp vec4 tint;\nvoid main() {}\n"), key(450, false, 1));
+  EXPECT_EQ(keys("#version 330\nvoid main() { float f = float(gl_VertexID); }\n"),
+            key(330, false, 1));
+  // A lifted language: its own check, then the lifted compile for OpenGL.
+  const Key es100 = keys("precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
+  EXPECT_EQ(es100, (Key{{100, true, 0}, {310, true, 1}}));
+  // A version glslang does not know is left to the compile to refuse.
+  EXPECT_TRUE(keys("#version 999\nvoid main() {}\n").empty());
+  EXPECT_TRUE(BuiltInTablesFor({"x.hlsl", "float4 main() : SV_Target { return 1; }",
+                                Stage::kFragment, SourceKind::kHlsl},
+                               {})
+                  .empty());
+}
+
+TEST(IsolatedCompiler, WorkersForkedAfterAWarmUpGiveTheSameCode) {
+  auto pool = MakePool(20, 2);
+  ASSERT_TRUE(pool);
+  const CompileInput vulkan{"v.frag",
+                            "#version 450\nlayout(location = 0) out vec4 o;\n"
+                            "layout(set = 0, binding = 0) uniform sampler2D t;\n"
+                            "void main() { o = sqrt(texture(t, vec2(0.5))); }\n",
+                            Stage::kFragment, SourceKind::kGlsl};
+  const CompileInput es{"a.frag", kShader, Stage::kFragment, SourceKind::kGlsl};
+  std::vector<BuiltInTablesKey> keys = BuiltInTablesFor(vulkan, {});
+  for (const BuiltInTablesKey& key : BuiltInTablesFor(es, {})) keys.push_back(key);
+  // Keys no shader would give (a tampered request) are skipped, not fatal.
+  keys.push_back({999, false, 2});
+  keys.push_back({450, false, 7});
+  EXPECT_TRUE(pool->WarmUp(keys));
+  CompileOptions isolated;
+  isolated.isolation = pool.get();
+  for (const CompileInput& input : {vulkan, es}) {
+    const CompiledShader local = Compile(input, {});
+    const CompiledShader warmed = Compile(input, isolated);
+    ASSERT_TRUE(local.ok) << Messages(local.diagnostics);
+    EXPECT_TRUE(warmed.ok) << Messages(warmed.diagnostics);
+    EXPECT_EQ(local.spirv, warmed.spirv) << input.path;
+  }
+  EXPECT_TRUE(pool->WarmUp({}));
+}
+
 TEST(IsolatedCompiler, CrashesAndHangsCostOneInput) {
   ScopedFaults faults("crash:crash_me,hang:hang_me");
   auto pool = MakePool(1.0, 1);

@@ -1,0 +1,30 @@
+#include "frontend/optimizer_passes.h"
+
+namespace tierlint {
+
+const std::vector<std::string>& CostPassFlags() {
+  static const std::vector<std::string> kFlags = {
+      // Calls and returns: one function, one exit (GPUs inline everything).
+      "--wrap-opkill", "--merge-return", "--inline-entry-points-exhaustive",
+      "--eliminate-dead-functions",
+      // Variables to SSA values (registers), arrays and structs split up.
+      "--private-to-local", "--scalar-replacement=100", "--convert-local-access-chains",
+      "--eliminate-dead-code-aggressive", "--ssa-rewrite",
+      // Constants folded and propagated; what is dead goes.
+      "--ccp", "--eliminate-dead-code-aggressive",
+      // Loops marked for unrolling (frontend/loop_unrolling.h marks them).
+      "--loop-unroll",
+      // Common subexpressions, and what unrolling and folding exposed.
+      "--redundancy-elimination", "--combine-access-chains", "--simplify-instructions",
+      "--convert-local-access-chains", "--eliminate-local-single-block",
+      "--eliminate-local-single-store", "--eliminate-dead-code-aggressive", "--ssa-rewrite",
+      // Unused vector components and inserts.
+      "--vector-dce", "--eliminate-dead-inserts", "--simplify-instructions",
+      // Small branches to selects, as GPU compilers flatten them.
+      "--if-conversion", "--copy-propagate-arrays", "--reduce-load-size",
+      "--eliminate-dead-code-aggressive", "--redundancy-elimination", "--eliminate-dead-branches",
+      "--merge-blocks"};
+  return kFlags;
+}
+
+}  // namespace tierlint

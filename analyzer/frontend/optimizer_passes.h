@@ -1,0 +1,24 @@
+// The spirv-opt passes tierlint runs on glslang's SPIR-V before it measures
+// it: what a driver's compiler does to any shader (inlining, SSA, constant
+// propagation, dead code, CSE), so that the counts are of the code a GPU
+// runs, not of glslang's literal translation.
+//
+// The list is spirv-opt's performance list (-O) less the repeats that change
+// no count. Chosen on evidence (issue #18): each of -O's 44 passes was taken
+// out in turn, keeping the removal when the profile of every input stayed
+// byte-identical — 415 variants: 65 Vulkan GLSL shaders of other projects,
+// the 253 calibration shaders, raylib's 73, the bundled shaders. 14 repeats
+// went (4 of the 8 aggressive DCEs, 3 of 4 dead-branch eliminations, 2 of 3
+// local single-block/single-store eliminations, a scalar replacement, a
+// merge-blocks, a simplification); every kind of pass stays at least once.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tierlint {
+
+// The passes, as spirv-opt flags (spvtools::Optimizer::RegisterPassesFromFlags).
+const std::vector<std::string>& CostPassFlags();
+
+}  // namespace tierlint
