@@ -165,8 +165,10 @@ def copy_includes_with_angle_fix(job, scratch):
     return copies
 
 
-def essl_for_mesa(job, scratch, timeout):
-    """(ESSL text the standalone front ends read, None) or (None, error)."""
+def essl_for_mesa(job, scratch, timeout, es_version):
+    """(ESSL text the standalone front ends read, None) or (None, error).
+    es_version is what SPIR-V goes back to: 100 for lima (a GLES 2 GPU, whose
+    front end crashes on ES 3.00 constructs), 300 for the others."""
     with open(job.source, encoding="utf-8", errors="replace") as f:
         text = prepared_text(job, f.read())
     if job.route == "direct":
@@ -201,7 +203,7 @@ def essl_for_mesa(job, scratch, timeout):
     if rc != 0:
         return None, "glslangValidator failed: " + first_error(out, err)
     essl = os.path.join(scratch, "cross." + job.stage)
-    rc, out, err = run_tool(["spirv-cross", "--es", "--version", "300", spv,
+    rc, out, err = run_tool(["spirv-cross", "--es", "--version", str(es_version), spv,
                              "--output", essl], timeout)
     if rc != 0:
         return None, "spirv-cross failed: " + first_error(out, err)
@@ -218,20 +220,30 @@ def compile_job(job, targets, compilers, timeout, path_base):
         return rows
     scratch = tempfile.mkdtemp(prefix="refcc-")
     try:
-        text, error = essl_for_mesa(job, scratch, timeout)
-        if text is None:
-            return [{**base, "target": t, "status": "rejected", "error": error} for t in wanted]
-        # The compilers take the stage from the extension (.vert/.frag only).
-        shader = os.path.join(scratch, "shader." + job.stage)
-        with open(shader, "w", encoding="utf-8") as f:
-            f.write(text)
+        prepared = {}  # ES version -> (shader file, error)
         for target in wanted:
+            version = 100 if target.startswith("lima") else 300
+            if version not in prepared:
+                text, error = essl_for_mesa(job, scratch, timeout, version)
+                shader = None
+                if text is not None:
+                    # The compilers take the stage from the extension
+                    # (.vert/.frag only).
+                    shader = os.path.join(scratch, f"es{version}", "shader." + job.stage)
+                    os.makedirs(os.path.dirname(shader), exist_ok=True)
+                    with open(shader, "w", encoding="utf-8") as f:
+                        f.write(text)
+                prepared[version] = (shader, error)
+            shader, error = prepared[version]
+            if shader is None:
+                rows.append({**base, "target": target, "status": "rejected", "error": error})
+                continue
             exe, extra, _ = TARGETS[target]
             env = dict(os.environ)
             if target == "lima-pp":
                 env["LIMA_STANDALONE_PP_DISASM"] = "1"
             rc, out, err = run_tool([os.path.join(compilers, exe), *extra, shader], timeout,
-                                    env=env, cwd=scratch)
+                                    env=env, cwd=os.path.dirname(shader))
             row = {**base, "target": target}
             match = None
             for line in err.splitlines():
