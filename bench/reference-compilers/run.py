@@ -81,13 +81,27 @@ def parse_shaderdb(line_rest):
     return stats
 
 
+PP_REGISTER_FILE = 6  # Mali-400 PP: $0-$5 (../shared/calibration/README.md)
+
+
 def highest_pp_register(stdout):
-    """Highest $N in lima's PP disassembly (the codegen block), plus one."""
+    """Highest $N in lima's PP disassembly (the codegen block), plus one.
+
+    A branch that compares against a constant carries a register field the
+    hardware ignores, and lima leaves it unset: on a few spilling shaders it
+    disassembles as e.g. `branch.eq $8.x ^const0.x`, a different number from
+    run to run. Such out-of-file numbers on branch lines are not registers the
+    shader uses, so they are left out, which keeps the column deterministic."""
     block = stdout.split("========ppir codegen========", 1)
     if len(block) < 2:
         return ""
     code = block[1].split("-----------------------", 1)[0]
-    registers = [int(n) for n in re.findall(r"\$(\d+)", code)]
+    registers = []
+    for line in code.splitlines():
+        numbers = [int(n) for n in re.findall(r"\$(\d+)", line)]
+        if line.lstrip().startswith("branch"):
+            numbers = [n for n in numbers if n < PP_REGISTER_FILE]
+        registers += numbers
     return str(max(registers) + 1) if registers else "0"
 
 
