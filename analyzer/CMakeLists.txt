@@ -1,8 +1,10 @@
 # The analysis library: front end -> IR -> analyses -> models -> cost -> rules -> findings
-# -> reports, run by driver/ (the orchestration) for the thin CLI in cli/.
+# -> reports, run by driver/ (the orchestration) for the thin CLI in cli/ and the language
+# server in lsp/.
 file(GLOB TIERLINT_LIB_SOURCES CONFIGURE_DEPENDS
   core/*.cpp frontend/*.cpp ir/*.cpp analyses/*.cpp models/*.cpp cost/*.cpp
-  findings/*.cpp reports/*.cpp driver/*.cpp calibration/*.cpp ${PROJECT_SOURCE_DIR}/rules/*.cpp)
+  findings/*.cpp reports/*.cpp driver/*.cpp calibration/*.cpp lsp/*.cpp
+  ${PROJECT_SOURCE_DIR}/rules/*.cpp)
 file(GLOB_RECURSE TIERLINT_MODEL_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/gpu_models/*.json)
 set(TIERLINT_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_models.cpp)
 add_custom_command(OUTPUT ${TIERLINT_EMBEDDED}

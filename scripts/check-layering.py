@@ -31,6 +31,7 @@ LAYERS = [
     "reports",      # JSON, text, SARIF, HTML, report tools
     "driver",       # the orchestration: plan, inputs, configs, cache, run
     "calibration",  # comparing models with real compilers' statistics
+    "lsp",          # the language server: JSON-RPC framing, documents, editor features
     "cli",          # flags in, text out
 ]
 RANK = {name: i for i, name in enumerate(LAYERS)}

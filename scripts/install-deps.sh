@@ -8,7 +8,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 packages=(cmake ninja-build g++ glslang-dev glslang-tools spirv-tools nlohmann-json3-dev libcli11-dev
           libxxhash-dev)
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(libgtest-dev python3 python3-jsonschema python3-markdown pre-commit git clang clang-tidy libclang-rt-14-dev chromium chromium-driver python3-selenium bc time)
+  packages+=(libgtest-dev python3 python3-jsonschema python3-markdown pre-commit git clang clang-tidy libclang-rt-14-dev chromium chromium-driver python3-selenium bc time neovim)
 fi
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=()

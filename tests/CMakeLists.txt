@@ -22,3 +22,15 @@ if(TIERLINT_PYTHON)
     set_tests_properties(cli.${test_name} PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
   endforeach()
 endif()
+
+# The language server over its stdio (tests/lsp/lsp_client.py frames the
+# messages), and with a real client: Neovim's, headless (skipped without nvim).
+if(TIERLINT_PYTHON)
+  file(GLOB TIERLINT_LSP_TESTS CONFIGURE_DEPENDS lsp/test_*.py)
+  foreach(test_file ${TIERLINT_LSP_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME lsp.${test_name}
+      COMMAND ${TIERLINT_PYTHON} ${test_file} $<TARGET_FILE:tierlint> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(lsp.${test_name} PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

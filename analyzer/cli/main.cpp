@@ -13,6 +13,7 @@
 #include "cli/usage_errors.h"
 #include "driver/exit_status.h"
 #include "driver/interrupt.h"
+#include "lsp/lsp_server.h"
 
 namespace tierlint {
 namespace {
@@ -236,6 +237,18 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
                        "Folder the report's relative source paths are under, the only one "
                        "embedded (default: .)");
 
+  LspServerOptions lsp_options;
+  CLI::App* lsp_cmd =
+      app.add_subcommand("lsp", "Serve the Language Server Protocol on stdin/stdout (docs/lsp.md)");
+  lsp_cmd->add_option("--models", lsp_options.models_dir,
+                      "Folder of extra or overriding model files");
+  lsp_cmd
+      ->add_option("--timeout", lsp_options.timeout_seconds,
+                   "Seconds one compile may take in the isolated compiler (default 20)")
+      ->check(CLI::PositiveNumber);
+  // vscode-languageclient's stdio transport passes --stdio; stdio is the only one.
+  lsp_cmd->add_flag("--stdio", "Talk over stdin/stdout (the default)");
+
   CalibrateArgs calibrate;
   CLI::App* calibrate_cmd = app.add_subcommand(
       "calibrate", "Check a GPU model against a compiler's statistics; --fit proposes numbers");
@@ -329,6 +342,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     }
     return RunReport(report, report_out);
   }
+  if (*lsp_cmd) return ServeLanguageServer(lsp_options);
   if (*html_cmd) return RunHtml(html_report_path, html_output, html_source_root);
   if (*compare_cmd) {
     if (compare.baseline.empty()) {

@@ -124,8 +124,10 @@ bool LoadInput(const std::string& path, const InputOptions& options, LoadedFile*
   AnalyzedInput& failed = *out_failed;
   failed.file = path;
   const SourceKind kind = SourceKindFromPath(path);
+  const auto unsaved = options.unsaved_sources.find(path);
   std::error_code ec;
-  const auto size = fs::file_size(path, ec);
+  const auto size =
+      unsaved != options.unsaved_sources.end() ? unsaved->second.size() : fs::file_size(path, ec);
   if (ec) {
     failed.diagnostics.push_back(
         {Severity::kError, {path}, "cannot read the file: " + ec.message()});
@@ -139,7 +141,8 @@ bool LoadInput(const std::string& path, const InputOptions& options, LoadedFile*
                                       "-byte input limit (--max-file-size)"});
     return false;
   }
-  const std::optional<std::string> bytes = ReadFile(path);
+  const std::optional<std::string> bytes =
+      unsaved != options.unsaved_sources.end() ? unsaved->second : ReadFile(path);
   if (!bytes) {
     failed.diagnostics.push_back({Severity::kError, {path}, "cannot read the file"});
     return false;

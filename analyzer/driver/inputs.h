@@ -3,6 +3,7 @@
 // reports print. One bad input never stops the others.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,9 @@ struct InputOptions {
   std::string include_root;
   std::optional<Stage> stage;        // --stage, for .glsl / .hlsl
   size_t max_file_bytes = 4u << 20;  // larger inputs are refused with a message
+  // Text that stands for a file's bytes on disk, by path: an editor's unsaved
+  // buffer (analyzer/lsp/), analyzed as the user sees it; the file need not exist.
+  std::map<std::string, std::string> unsaved_sources;
 };
 
 // Expands directories (sorted, shader files only) and keeps files as given.
