@@ -27,7 +27,7 @@ struct LspSettings {
   // least this share of the cycles the shader's lines take.
   double inlay_min_share = 0.02;
   size_t inlay_max_gpus = 3;  // GPUs named in one hint (hover lists them all)
-  int debounce_ms = 75;       // from a didChange to its analysis
+  int debounce_ms = 50;       // from a didChange to its analysis
 };
 
 // Reads `settings` (the "tierlint" object of didChangeConfiguration's
@@ -36,8 +36,9 @@ struct LspSettings {
 LspSettings SettingsFromJson(const Json& settings, const LspSettings& base,
                              std::vector<std::string>* problems);
 
-// One chosen GPU as the features show it.
-struct ChosenModel {
+// One chosen GPU as the features show it. (nlohmann::json members: their
+// constructors are not noexcept.)
+struct ChosenModel {  // NOLINT(bugprone-exception-escape)
   std::string id;
   std::string tier;
   Json score;  // the variant's gpus[] entry in the report (cycles, registers, budget)
@@ -50,7 +51,7 @@ struct LineCost {
   std::vector<double> alu, tex;
 };
 
-struct DocumentAnalysis {
+struct DocumentAnalysis {  // NOLINT(bugprone-exception-escape): as ChosenModel
   std::string path;
   Json report;  // docs/report-format.md, with "findings"
   // The variant the per-line costs and totals are of: the first one analyzed
