@@ -24,7 +24,7 @@ struct LspSettings {
   std::vector<std::string> gpus;  // model ids; empty = as the document's config chooses
   std::optional<Tier> tier;       // with or without `gpus`, as --tier
   // Inlay hints: a line gets one when, on one of the chosen GPUs, it takes at
-  // least this share of the cycles the shader's lines take.
+  // least this share of the cycles the document's own lines take.
   double inlay_min_share = 0.02;
   size_t inlay_max_gpus = 3;  // GPUs named in one hint (hover lists them all)
   int debounce_ms = 50;       // from a didChange to its analysis

@@ -31,6 +31,14 @@ constexpr int kRequestCancelled = -32800;
 // LSP's MessageType.
 constexpr int kMessageWarning = 2;
 
+// `key` of `object` when it is an integer, else `fallback` (a client's odd
+// message never leaves a document half-open).
+int IntOr(const Json& object, const char* key, int fallback) {
+  if (!object.is_object() || !object.contains(key) || !object[key].is_number_integer())
+    return fallback;
+  return object[key].get<int>();
+}
+
 Json InitializeResult() {
   return {{"capabilities",
            {{"positionEncoding", "utf-16"},
@@ -72,7 +80,16 @@ class Server {
         status = shutdown_requested_ ? 0 : 1;
         break;
       }
-      Dispatch(message);
+      try {
+        Dispatch(message);
+      } catch (const std::exception& e) {
+        // A field of the wrong type (nlohmann::json throws on it): the
+        // message's error, not the server's end.
+        const bool request = message.is_object() && message.contains("id") &&
+                             (message["id"].is_string() || message["id"].is_number_integer());
+        if (request)
+          SendError(message["id"], kInvalidParams, std::string("tierlint lsp: ") + e.what());
+      }
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -228,7 +245,7 @@ class Server {
       std::lock_guard<std::mutex> lock(mutex_);
       Document& doc = documents_[uri];
       doc.path = path;
-      doc.version = doc_params.value("version", 0);
+      doc.version = IntOr(doc_params, "version", 0);
       doc.text = DocumentText(doc_params["text"].get<std::string>());
       Schedule(&doc, std::chrono::milliseconds(0));
     } else if (method == "textDocument/didChange") {
@@ -239,7 +256,7 @@ class Server {
       std::lock_guard<std::mutex> lock(mutex_);
       auto doc = documents_.find(uri);
       if (doc == documents_.end()) return;
-      doc->second.version = doc_params.value("version", doc->second.version + 1);
+      doc->second.version = IntOr(doc_params, "version", doc->second.version + 1);
       // Full sync: the last change is the whole text.
       doc->second.text = DocumentText(changes.back()["text"].get<std::string>());
       Schedule(&doc->second, std::chrono::milliseconds(settings_.debounce_ms));
@@ -322,8 +339,18 @@ class Server {
       const LspSettings settings = settings_;
       const uint64_t generation = settings_generation_;
       lock.unlock();
-      auto analysis =
-          std::make_shared<const DocumentAnalysis>(analyzer_->Analyze(path, text, settings));
+      std::shared_ptr<const DocumentAnalysis> analysis;
+      try {
+        analysis =
+            std::make_shared<const DocumentAnalysis>(analyzer_->Analyze(path, text, settings));
+      } catch (const std::exception& e) {
+        // An internal error is this document's diagnostic; the server goes on.
+        DocumentAnalysis failed;
+        failed.path = path;
+        failed.report = {{"inputs", Json::array()}};
+        failed.problems.push_back(std::string("tierlint: internal error: ") + e.what());
+        analysis = std::make_shared<const DocumentAnalysis>(std::move(failed));
+      }
       lock.lock();
       auto doc = documents_.find(next_uri);
       // Closed, edited or reconfigured meanwhile: a newer analysis is wanted

@@ -199,6 +199,10 @@ check(err.get("error", {}).get("code") == -32600, f"no method: invalid request: 
 server.send([1, 2])
 err = server.next_message("the error for an array")
 check(err.get("error", {}).get("code") == -32600, f"an array: invalid request: {err}")
+bad = server.request("textDocument/hover", {"textDocument": {"uri": uri},
+                                            "position": {"line": "ten", "character": 0}})
+check(bad.get("error", {}).get("code") == -32602, f"a field of the wrong type: invalid params: {bad}")
+server.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": "one", "text": 5}})
 alive = server.request("textDocument/hover", {"textDocument": {"uri": uri},
                                               "position": {"line": DIVISOR_LINE_INDEX,
                                                            "character": 0}})
