@@ -14,6 +14,9 @@ constexpr char kDivisorRule[] = "fp16-divisor-underflow";
 constexpr char kFloor[] = "1e-4";
 constexpr double kFloorValue = 1e-4;
 
+// A line or character the client sent: a whole number from 0.
+bool IsIndex(const Json& j) { return j.is_number_integer() && j.get<int64_t>() >= 0; }
+
 Json Position(size_t line, int character) { return {{"line", line}, {"character", character}}; }
 
 Json Edit(const DocumentText& text, size_t line, size_t from_byte, size_t to_byte,
@@ -114,7 +117,7 @@ Json CodeActions(const DocumentText& text, const std::string& uri, const Json& d
     // A compile error is fixed, not silenced; an unused suppression is removed.
     if (rule == "compile-error" || rule == "unused-suppression") continue;
     const Json& start = d.value("range", Json::object()).value("start", Json::object());
-    if (!start.value("line", Json()).is_number_unsigned()) continue;
+    if (!IsIndex(start.value("line", Json()))) continue;
     const size_t line = start["line"].get<size_t>();
     if (line >= text.line_count()) continue;
     const std::string& s = text.Line(line);
@@ -124,7 +127,7 @@ Json CodeActions(const DocumentText& text, const std::string& uri, const Json& d
                  Edit(text, line, 0, 0, indent + "// tierlint: disable-next-line " + rule + "\n")));
     if (rule == kDivisorRule) {
       const int character =
-          start.value("character", Json()).is_number_unsigned() ? start["character"].get<int>() : 0;
+          IsIndex(start.value("character", Json())) ? start["character"].get<int>() : 0;
       if (auto floor = FloorEdit(text, line, text.ByteColumn(line, character))) {
         Json fix = QuickFix(floor->first, d, uri, floor->second);
         fix["isPreferred"] = true;

@@ -129,7 +129,7 @@ LspSettings SettingsFromJson(const Json& settings, const LspSettings& base,
           wrong("inlayHints.minShare", "a number from 0 to 1");
       }
       if (hints.contains("maxGpus")) {
-        if (hints["maxGpus"].is_number_unsigned() && hints["maxGpus"].get<size_t>() >= 1)
+        if (hints["maxGpus"].is_number_integer() && hints["maxGpus"].get<int64_t>() >= 1)
           out.inlay_max_gpus = hints["maxGpus"].get<size_t>();
         else
           wrong("inlayHints.maxGpus", "a whole number from 1");
@@ -137,7 +137,8 @@ LspSettings SettingsFromJson(const Json& settings, const LspSettings& base,
     }
   }
   if (s.contains("debounceMs")) {
-    if (s["debounceMs"].is_number_unsigned() && s["debounceMs"].get<int64_t>() <= 10000)
+    if (s["debounceMs"].is_number_integer() && s["debounceMs"].get<int64_t>() >= 0 &&
+        s["debounceMs"].get<int64_t>() <= 10000)
       out.debounce_ms = s["debounceMs"].get<int>();
     else
       wrong("debounceMs", "a whole number of milliseconds up to 10000");
