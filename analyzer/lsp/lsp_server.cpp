@@ -104,9 +104,12 @@ class Server {
   struct Document {
     std::string path;
     int version = 0;
+    // Counts the texts the document had: what "stale" is judged by (a client
+    // may send two texts under one version number).
+    uint64_t revision = 0;
     DocumentText text;
     std::shared_ptr<const DocumentAnalysis> analysis;
-    int analysis_version = -1;
+    uint64_t analysis_revision = 0;  // 0: none yet
     uint64_t analysis_settings = 0;
     bool wanted = false;  // an analysis of `version` is to run at `due`
     Clock::time_point due;
@@ -247,6 +250,7 @@ class Server {
       doc.path = path;
       doc.version = IntOr(doc_params, "version", 0);
       doc.text = DocumentText(doc_params["text"].get<std::string>());
+      ++doc.revision;
       Schedule(&doc, std::chrono::milliseconds(0));
     } else if (method == "textDocument/didChange") {
       const Json changes = params.value("contentChanges", Json::array());
@@ -259,6 +263,7 @@ class Server {
       doc->second.version = IntOr(doc_params, "version", doc->second.version + 1);
       // Full sync: the last change is the whole text.
       doc->second.text = DocumentText(changes.back()["text"].get<std::string>());
+      ++doc->second.revision;
       Schedule(&doc->second, std::chrono::milliseconds(settings_.debounce_ms));
     } else if (method == "textDocument/didClose") {
       std::vector<Json> dropped;
@@ -296,7 +301,7 @@ class Server {
     wake_.notify_all();
   }
   bool IsCurrent(const Document& doc) const {
-    return doc.analysis && doc.analysis_version == doc.version &&
+    return doc.analysis && doc.analysis_revision == doc.revision &&
            doc.analysis_settings == settings_generation_ && !doc.wanted;
   }
   // Under mutex_, for a document whose analysis is current.
@@ -336,6 +341,7 @@ class Server {
       const std::string path = next->path;
       const std::string text = next->text.text();
       const int version = next->version;
+      const uint64_t revision = next->revision;
       const LspSettings settings = settings_;
       const uint64_t generation = settings_generation_;
       lock.unlock();
@@ -355,11 +361,11 @@ class Server {
       auto doc = documents_.find(next_uri);
       // Closed, edited or reconfigured meanwhile: a newer analysis is wanted
       // (or none); this one is stale and never shown.
-      if (doc == documents_.end() || doc->second.version != version ||
+      if (doc == documents_.end() || doc->second.revision != revision ||
           generation != settings_generation_)
         continue;
       doc->second.analysis = analysis;
-      doc->second.analysis_version = version;
+      doc->second.analysis_revision = revision;
       doc->second.analysis_settings = generation;
       std::vector<Json> out;
       out.push_back(

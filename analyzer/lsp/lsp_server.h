@@ -4,7 +4,7 @@
 //
 // Threads: the caller's thread reads and dispatches messages; one worker
 // thread analyzes documents. A didChange schedules its document's analysis
-// after a debounce; an analysis that finishes for a version older than the
+// after a debounce; an analysis that finishes for an older text than the
 // document's current one is dropped, never published. Requests that need an
 // analysis (hover, inlay hints, code lenses) wait for the one of the current
 // version, and `$/cancelRequest` answers a waiting request with
