@@ -53,7 +53,12 @@ Json PublishDiagnosticsParams(const DocumentAnalysis& analysis, const DocumentTe
     d["code"] = rule;
     d["codeDescription"] = {{"href", RuleHelpUri(rule)}};
     d["source"] = "tierlint";
-    d["message"] = message;
+    // Which GPUs, in the message itself: most clients (Neovim, Helix, eglot)
+    // show no related information.
+    std::string gpus;
+    for (const Json& model : f.value("models", Json::array()))
+      if (model.is_string()) gpus += (gpus.empty() ? "" : ", ") + model.get<std::string>();
+    d["message"] = gpus.empty() ? message : message + " (on " + gpus + ")";
     // The per-GPU notes ("on mali-400-mp: 14.1 cycles needed, ...") point at
     // the finding itself: the place the numbers are about.
     Json related = Json::array();

@@ -76,7 +76,8 @@ if expected and found:
     want = {"line": f["line"] - 1,
             "character": utf16(line_text.encode()[:f["column"] - 1].decode())}
     check(d["range"]["start"] == want, f"range start {d['range']['start']}, wanted {want}")
-    check(d["message"] == f["message"], f"message {d['message']!r} vs the CLI's {f['message']!r}")
+    check(d["message"] == f"{f['message']} (on {', '.join(f['models'])})",
+          f"message {d['message']!r} vs the CLI's {f['message']!r} on {f['models']}")
     check(d["severity"] == {"error": 1, "warning": 2, "note": 3}[f["severity"]],
           f"severity {d['severity']} for {f['severity']}")
     check(d["codeDescription"]["href"].endswith(f"/docs/rules/{RULE}.md"),
