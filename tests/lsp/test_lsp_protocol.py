@@ -276,4 +276,28 @@ after_crash = server.diagnostics(path, version=1)
 check(with_rule(after_crash["diagnostics"], RULE), f"the next document is analyzed: {after_crash}")
 check(server.stop() == 0, "clean exit after a crash")
 
+# --- the .tierlint.json found upward chooses the GPUs when the settings do not ----------
+project = os.path.join(tmp, "project")
+os.makedirs(os.path.join(project, "shaders"))
+with open(os.path.join(project, ".tierlint.json"), "w") as f:
+    json.dump({"models": ["g6x30"], "rules": {RULE: "error"}}, f)
+configured = os.path.join(project, "shaders", "brdf.frag")
+with open(configured, "w") as f:
+    f.write("// not what the editor has\n")
+server = Server()
+server.initialize()
+server.open(configured, SHADER)  # the buffer, not the file on disk, is analyzed
+published = server.diagnostics(configured, version=1)
+on_disk = [f for f in cli_findings(configured, ["g6x30"]) if f["rule"] == RULE]
+check(not on_disk, f"the file on disk has no {RULE}: the finding is the buffer's")
+hover = server.request("textDocument/hover", {"textDocument": {"uri": uri_of(configured)},
+                                              "position": {"line": DIVISOR_LINE_INDEX,
+                                                           "character": 0}})
+value = (hover.get("result") or {}).get("contents", {}).get("value", "")
+check("| g6x30 |" in value and value.count("| high |") == 1, f"the config's one GPU: {value}")
+found = with_rule(published["diagnostics"], RULE)
+check(found and all(d["severity"] == 1 for d in found),
+      f"the config's severity for {RULE} (error): {published}")
+check(server.stop() == 0, "clean exit")
+
 finish("tierlint lsp protocol")
