@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "lsp/features.h"
 
 namespace tierlint {
@@ -38,8 +40,9 @@ Json InlayHints(const DocumentAnalysis& analysis, const DocumentText& text,
         {{"position", {{"line", l}, {"character", text.Utf16Length(static_cast<size_t>(l))}}},
          {"label", label},
          {"paddingLeft", true},
-         {"tooltip", "tierlint: this line's estimated cycles per fragment (ALU + texture), " +
-                         std::string("shared out of the shader's totals; hover for the details")}});
+         {"tooltip",
+          "tierlint: this line's estimated cycles per fragment (ALU + texture), shared out of "
+          "the shader's totals; hover for the details"}});
   }
   return hints;
 }
