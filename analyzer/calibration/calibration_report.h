@@ -36,17 +36,27 @@ struct ShaderResult {
   Stage stage = Stage::kFragment;
   int line = 0;  // of the reference row
   bool held_out = false;
+  // From a --check-on reference: never fitted, reported in its own column
+  // (real shaders beside a generator's, say).
+  bool apart = false;
   std::string error;  // why tierlint could not analyze it ("" = analyzed)
   double ref_cycles = 0, ref_registers = 0, ref_complex = 0, ref_texture = 0, ref_occupancy = 0,
          ref_spills = 0;  // NaN = not printed
   // Shape of the shader, for explaining errors: the emitted code's op counts.
   PathCounts counts;
   double simple_ops = 0, fp16_share = 0, dependent_fetches = 0, cube_fetches = 0;
+  // The plain op count (simple + complex ALU ops + fetches of the emitted
+  // code): the baseline a model has to beat, scaled by one factor per group.
+  double op_count = 0;
   ModelNumbers before, after;
 };
 
 struct QuantitySummary {
   Agreement cycles, registers, complex, texture, occupancy;
+  // Cycles against two references of honesty, each scaled by one factor the
+  // group's training shaders fit (CountFactors): the model's cycles (its shape
+  // without its absolute size) and the plain op count (the baseline).
+  Agreement scaled_cycles, baseline_cycles;
   size_t spill_pairs = 0, spill_agree = 0, spill_model_only = 0, spill_reference_only = 0;
 };
 
@@ -56,12 +66,18 @@ struct GroupReport {
   Stage stage = Stage::kFragment;
   std::string why;  // why this target calibrates the model
   ReferenceProfile profile;
-  size_t train = 0, held_out = 0, failed = 0;
-  QuantitySummary before_train, before_held_out, after_train, after_held_out;
+  size_t train = 0, held_out = 0, apart = 0, failed = 0;
+  // The one factor per group, fitted on the training shaders: reference
+  // cycles / op count, and reference cycles / model cycles before and after.
+  double baseline_factor = 0, before_factor = 0, after_factor = 0;
+  QuantitySummary before_train, before_held_out, before_apart;
+  QuantitySummary after_train, after_held_out, after_apart;
 };
 
 struct CalibrationReport {
   std::string reference_file;
+  std::vector<std::string> apart_files;  // --check-on
+  std::string apart_label;               // their sets ("raylib"), or "apart"
   ReferenceFormat format = ReferenceFormat::kShaderDbCsv;
   std::string gpu_id, gpu_name, holdout, label;
   size_t skipped_rows = 0;  // status not ok

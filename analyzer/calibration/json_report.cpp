@@ -19,6 +19,8 @@ Json SummaryJson(const QuantitySummary& q) {
   j["complex"] = AgreementJson(q.complex);
   j["texture"] = AgreementJson(q.texture);
   j["occupancy"] = AgreementJson(q.occupancy);
+  j["scaled_cycles"] = AgreementJson(q.scaled_cycles);
+  j["baseline_cycles"] = AgreementJson(q.baseline_cycles);
   j["spills"] = {{"n", q.spill_pairs},
                  {"agree", q.spill_agree},
                  {"model_only", q.spill_model_only},
@@ -74,6 +76,7 @@ Json CalibrationJson(const CalibrationReport& report, size_t worst) {
       {"skipped_rows", report.skipped_rows}};
   j["model"] = {{"id", report.gpu_id}, {"name", report.gpu_name}};
   j["holdout"] = report.holdout;
+  j["apart"] = {{"files", report.apart_files}, {"label", report.apart_label}};
   j["groups"] = Json::array();
   for (const GroupReport& g : report.groups) {
     Json group;
@@ -98,17 +101,24 @@ Json CalibrationJson(const CalibrationReport& report, size_t worst) {
                           {"full_registers", g.profile.relaxed.full_registers},
                           {"why", g.profile.relaxed.why}};
     group["proxies"] = proxies;
-    group["shaders"] = {{"train", g.train}, {"held_out", g.held_out}, {"failed", g.failed}};
+    group["shaders"] = {
+        {"train", g.train}, {"held_out", g.held_out}, {"apart", g.apart}, {"failed", g.failed}};
+    group["factors"] = {{"baseline", Number(g.baseline_factor)},
+                        {"before", Number(g.before_factor)},
+                        {"after", Number(g.after_factor)}};
     group["before"] = {{"train", SummaryJson(g.before_train)},
-                       {"held_out", SummaryJson(g.before_held_out)}};
+                       {"held_out", SummaryJson(g.before_held_out)},
+                       {"apart", SummaryJson(g.before_apart)}};
     if (report.fitted)
       group["after"] = {{"train", SummaryJson(g.after_train)},
-                        {"held_out", SummaryJson(g.after_held_out)}};
+                        {"held_out", SummaryJson(g.after_held_out)},
+                        {"apart", SummaryJson(g.after_apart)}};
     Json worst_list = Json::array();
     for (const ShaderResult* s : WorstShaders(report, g, worst)) {
       const ModelNumbers& n = report.fitted ? s->after : s->before;
       worst_list.push_back({{"shader", s->shader},
                             {"held_out", s->held_out},
+                            {"apart", s->apart},
                             {"reference_cycles", Number(s->ref_cycles)},
                             {"model_cycles", Number(n.cycles)},
                             {"rel_error", Number(RelativeError(n.cycles, s->ref_cycles))},
@@ -154,6 +164,7 @@ Json CalibrationJson(const CalibrationReport& report, size_t worst) {
     row["stage"] = StageName(s.stage);
     if (!s.set.empty()) row["set"] = s.set;
     row["held_out"] = s.held_out;
+    row["apart"] = s.apart;
     if (!s.error.empty()) {
       row["error"] = s.error;
     } else {
@@ -162,6 +173,7 @@ Json CalibrationJson(const CalibrationReport& report, size_t worst) {
           {"complex", Number(s.ref_complex)},     {"texture", Number(s.ref_texture)},
           {"occupancy", Number(s.ref_occupancy)}, {"spills", Number(s.ref_spills)}};
       row["profile"] = CountsJson(s.counts);
+      row["op_count"] = Number(s.op_count);
       row["before"] = NumbersJson(s.before);
       if (report.fitted) row["after"] = NumbersJson(s.after);
     }

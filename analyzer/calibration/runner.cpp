@@ -131,12 +131,62 @@ ModelNumbers Measure(ShaderAnalysis& analysis, const GpuModel& model, const Tier
   return n;
 }
 
-QuantitySummary Summarize(const std::vector<const ShaderResult*>& shaders, bool after) {
+// The rows of `targets` in `reference`; an error naming the file when a target
+// has none. malioc's variants of one shader are merged into one row.
+Result<std::vector<ReferenceRow>> RowsOfTargets(const ReferenceData& reference,
+                                                const std::vector<CalibrationTarget>& targets) {
+  std::vector<ReferenceRow> rows;
+  for (const CalibrationTarget& t : targets) {
+    bool found = false;
+    for (const ReferenceRow& row : reference.rows)
+      if (Lower(row.target) == Lower(t.target)) {
+        rows.push_back(row);
+        found = true;
+      }
+    if (!found) {
+      std::string known;
+      for (const std::string& k : reference.targets) known += (known.empty() ? "" : ", ") + k;
+      return Error{reference.file + ": error: no rows for target '" + t.target +
+                   "' (the reference has: " + known + ")"};
+    }
+  }
+  if (reference.format == ReferenceFormat::kMaliocJson) rows = MergeVariants(rows);
+  return rows;
+}
+
+// One factor per group, each the median of reference / quantity over the
+// training shaders: the factor that minimizes the mean |ln(f * x / ref)|, the
+// fit's own objective, so neither the model nor the baseline gets a better fit.
+struct CountFactors {
+  double baseline = kNaN, before = kNaN, after = kNaN;
+};
+
+CountFactors FitCountFactors(const std::vector<const ShaderResult*>& train) {
+  std::vector<double> baseline, before, after;
+  for (const ShaderResult* s : train) {
+    if (!s->error.empty() || !std::isfinite(s->ref_cycles)) continue;
+    if (s->op_count > 0) baseline.push_back(s->ref_cycles / s->op_count);
+    if (s->before.cycles > 0) before.push_back(s->ref_cycles / s->before.cycles);
+    if (s->after.cycles > 0) after.push_back(s->ref_cycles / s->after.cycles);
+  }
+  return {Median(baseline), Median(before), Median(after)};
+}
+
+QuantitySummary Summarize(const std::vector<const ShaderResult*>& shaders, bool after,
+                          const CountFactors& factors) {
   QuantitySummary q;
   std::vector<double> m[5], r[5];
+  std::vector<double> scaled, baseline, cycles_reference;
+  const double model_factor = after ? factors.after : factors.before;
   for (const ShaderResult* s : shaders) {
     if (!s->error.empty()) continue;
     const ModelNumbers& n = after ? s->after : s->before;
+    if (std::isfinite(s->ref_cycles) && std::isfinite(n.cycles) && std::isfinite(model_factor) &&
+        std::isfinite(factors.baseline)) {
+      scaled.push_back(n.cycles * model_factor);
+      baseline.push_back(s->op_count * factors.baseline);
+      cycles_reference.push_back(s->ref_cycles);
+    }
     const double model[5] = {n.cycles, n.registers, n.complex, n.texture, n.occupancy};
     const double ref[5] = {s->ref_cycles, s->ref_registers, s->ref_complex, s->ref_texture,
                            s->ref_occupancy};
@@ -158,6 +208,8 @@ QuantitySummary Summarize(const std::vector<const ShaderResult*>& shaders, bool 
   q.complex = Compare(m[2], r[2]);
   q.texture = Compare(m[3], r[3]);
   q.occupancy = Compare(m[4], r[4]);
+  q.scaled_cycles = Compare(scaled, cycles_reference);
+  q.baseline_cycles = Compare(baseline, cycles_reference);
   return q;
 }
 
@@ -210,22 +262,30 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
     return Error{"no reference target is known to fit '" + model->id +
                  "'; pass --target (the reference has: " + known + ")"};
   }
-  std::vector<ReferenceRow> rows;
-  for (const CalibrationTarget& t : targets) {
-    bool found = false;
-    for (const ReferenceRow& row : reference->rows)
-      if (Lower(row.target) == Lower(t.target)) {
-        rows.push_back(row);
-        found = true;
-      }
-    if (!found) {
-      std::string known;
-      for (const std::string& k : reference->targets) known += (known.empty() ? "" : ", ") + k;
-      return Error{options.reference + ": error: no rows for target '" + t.target +
-                   "' (the reference has: " + known + ")"};
+  auto rows = RowsOfTargets(*reference, targets);
+  if (!rows) return Error{rows.error()};
+  // The --check-on references' rows follow the main reference's; `apart_from`
+  // is where they start.
+  const size_t apart_from = rows->size();
+  std::vector<std::string> apart_sets;
+  for (const std::string& file : options.check_on) {
+    auto other = ReadReference(file);
+    if (!other) return Error{other.error()};
+    if (other->format != reference->format)
+      return Error{file + ": error: --check-on wants a reference of the same format as --against " +
+                   options.reference};
+    auto other_rows = RowsOfTargets(*other, targets);
+    if (!other_rows) return Error{other_rows.error()};
+    for (const ReferenceRow& row : *other_rows) {
+      const std::string set = row.set.empty() ? std::string("apart") : row.set;
+      if (std::find(apart_sets.begin(), apart_sets.end(), set) == apart_sets.end())
+        apart_sets.push_back(set);
     }
+    rows->insert(rows->end(), other_rows->begin(), other_rows->end());
+    report.apart_files.push_back(file);
   }
-  if (reference->format == ReferenceFormat::kMaliocJson) rows = MergeVariants(rows);
+  for (const std::string& set : apart_sets)
+    report.apart_label += (report.apart_label.empty() ? "" : "+") + set;
   report.label = options.label.empty()
                      ? (reference->format == ReferenceFormat::kMaliocJson ? "Mali Offline Compiler"
                                                                           : "shader-db statistics")
@@ -234,7 +294,7 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
   // Analyze each distinct shader once.
   std::map<std::string, std::unique_ptr<AnalyzedInput>> analyzed;
   size_t done = 0;
-  for (const ReferenceRow& row : rows) {
+  for (const ReferenceRow& row : *rows) {
     const std::string key = row.path + "\n" + StageName(row.stage) + "\n" + row.variant;
     if (analyzed.count(key)) continue;
     InputOptions input;
@@ -245,7 +305,7 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
     }
     analyzed[key] = std::make_unique<AnalyzedInput>(AnalyzeInput(row.path, input));
     ++done;
-    if (options.progress) options.progress(done, rows.size(), row.path);
+    if (options.progress) options.progress(done, rows->size(), row.path);
   }
 
   // Groups: one per target and stage, in the order targets were given.
@@ -263,7 +323,7 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
     profiles[Lower(t.target)] = *profile;
     for (Stage stage : {Stage::kFragment, Stage::kVertex}) {
       bool any = false;
-      for (const ReferenceRow& row : rows)
+      for (const ReferenceRow& row : *rows)
         any |= Lower(row.target) == Lower(t.target) && row.stage == stage;
       if (!any) continue;
       GroupReport g;
@@ -274,14 +334,15 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
       report.groups.push_back(g);
     }
   }
-  for (const ReferenceRow& row : rows)
+  for (const ReferenceRow& row : *rows)
     if (row.stage != Stage::kFragment && row.stage != Stage::kVertex)
       report.notes.push_back(row.shader + ": " + StageName(row.stage) +
                              " shaders are not calibrated (only fragment and vertex stages)");
 
   std::map<std::string, size_t> missing_cycles;
   std::map<std::string, std::string> first_missing;
-  for (const ReferenceRow& row : rows) {
+  for (size_t index = 0; index < rows->size(); ++index) {
+    const ReferenceRow& row = (*rows)[index];
     if (row.stage != Stage::kFragment && row.stage != Stage::kVertex) continue;
     const ReferenceProfile& profile = profiles[Lower(row.target)];
     ShaderResult s;
@@ -294,7 +355,8 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
       if (Lower(g.target) == Lower(row.target)) s.target = g.target;
     s.stage = row.stage;
     s.line = row.line;
-    s.held_out = holdout->HeldOut(row);
+    s.apart = index >= apart_from;
+    s.held_out = !s.apart && holdout->HeldOut(row);
     s.ref_cycles = StatOr(row, profile.cycles);
     if (std::isfinite(s.ref_cycles) && s.ref_cycles <= 0) s.ref_cycles = kNaN;
     s.ref_registers = kNaN;
@@ -323,6 +385,7 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
       s.fp16_share = sum.simple > 0 ? counts.alu[Precision::kFp16].simple / sum.simple : 0;
       s.dependent_fetches = counts.tex_dependent;
       s.cube_fetches = counts.tex_cube;
+      s.op_count = sum.simple + sum.complex_total() + counts.tex_total;
     }
     if (!std::isfinite(s.ref_cycles) && s.error.empty()) {
       ++missing_cycles[s.target];
@@ -351,7 +414,7 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
       const ReferenceProfile* profile = nullptr;
       size_t spilled = 0;
       for (const ShaderResult& s : report.shaders) {
-        if (s.stage != stage || s.held_out || !s.error.empty()) continue;
+        if (s.stage != stage || s.held_out || s.apart || !s.error.empty()) continue;
         const ReferenceProfile& p = profiles[Lower(s.target)];
         if (profile && (p.measure != profile->measure || p.units != profile->units ||
                         p.relaxed.fp32_rate != profile->relaxed.fp32_rate ||
@@ -400,18 +463,25 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
   }
 
   for (GroupReport& g : report.groups) {
-    std::vector<const ShaderResult*> train, held;
+    std::vector<const ShaderResult*> train, held, apart;
     for (const ShaderResult& s : report.shaders) {
       if (s.target != g.target || s.stage != g.stage) continue;
       if (!s.error.empty()) ++g.failed;
-      (s.held_out ? held : train).push_back(&s);
+      (s.apart ? apart : s.held_out ? held : train).push_back(&s);
     }
     g.train = train.size();
     g.held_out = held.size();
-    g.before_train = Summarize(train, false);
-    g.before_held_out = Summarize(held, false);
-    g.after_train = Summarize(train, true);
-    g.after_held_out = Summarize(held, true);
+    g.apart = apart.size();
+    const CountFactors factors = FitCountFactors(train);
+    g.baseline_factor = factors.baseline;
+    g.before_factor = factors.before;
+    g.after_factor = factors.after;
+    g.before_train = Summarize(train, false, factors);
+    g.before_held_out = Summarize(held, false, factors);
+    g.before_apart = Summarize(apart, false, factors);
+    g.after_train = Summarize(train, true, factors);
+    g.after_held_out = Summarize(held, true, factors);
+    g.after_apart = Summarize(apart, true, factors);
   }
 
   if (report.fitted) {

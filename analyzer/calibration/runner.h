@@ -14,7 +14,10 @@
 namespace tierlint {
 
 struct CalibrateOptions {
-  std::string reference;             // --against: shader-db CSV or malioc JSON
+  std::string reference;  // --against: shader-db CSV or malioc JSON
+  // --check-on: more references (real shaders, say) whose shaders are never
+  // fitted and are reported in a column of their own beside train / held out.
+  std::vector<std::string> check_on;
   std::string gpu;                   // --gpu: model id
   std::vector<std::string> targets;  // --target (empty: the model's default targets)
   std::string proxy;                 // --proxy: cycle proxy column instead of the default

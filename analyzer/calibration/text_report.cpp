@@ -11,21 +11,30 @@ std::string CalibrationText(const CalibrationReport& report, size_t worst) {
       << report.reference_file << " [" << report.label << "]\n";
   out << "held out: " << report.holdout << "\n";
   if (report.skipped_rows) out << "skipped: " << report.skipped_rows << " rows not ok\n";
-  auto line = [&](const std::string& name, const Agreement& train, const Agreement& held) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, "  %-18s %4zu %7s %8s %7s    %4zu %7s %8s %7s\n",
-                  name.c_str(), train.count, FormatFixedOrNa(train.spearman, 3).c_str(),
-                  FormatPercent(train.median_rel_error).c_str(),
-                  FormatFixedOrNa(train.median_ratio, 2).c_str(), held.count,
-                  FormatFixedOrNa(held.spearman, 3).c_str(),
-                  FormatPercent(held.median_rel_error).c_str(),
-                  FormatFixedOrNa(held.median_ratio, 2).c_str());
-    out << buffer;
+  if (!report.apart_files.empty()) {
+    out << "reported apart (" << report.apart_label << "), never fitted:";
+    for (const std::string& file : report.apart_files) out << " " << file;
+    out << "\n";
+  }
+  const bool apart = !report.apart_files.empty();
+  auto block = [](const Agreement& a) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "    %4zu %7s %8s %7s", a.count,
+                  FormatFixedOrNa(a.spearman, 3).c_str(), FormatPercent(a.median_rel_error).c_str(),
+                  FormatFixedOrNa(a.median_ratio, 2).c_str());
+    return std::string(buffer);
+  };
+  auto line = [&](const std::string& name, const Agreement& train, const Agreement& held,
+                  const Agreement& other) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "  %-20s", name.c_str());
+    out << buffer << block(train) << block(held) << (apart ? block(other) : "") << "\n";
   };
   for (const GroupReport& g : report.groups) {
     out << "\n"
-        << g.target << ", " << StageName(g.stage) << ": " << g.train + g.held_out << " shaders ("
-        << g.train << " train, " << g.held_out << " held out";
+        << g.target << ", " << StageName(g.stage) << ": " << g.train + g.held_out + g.apart
+        << " shaders (" << g.train << " train, " << g.held_out << " held out";
+    if (g.apart) out << ", " << g.apart << " " << report.apart_label;
     if (g.failed) out << ", " << g.failed << " not analyzed";
     out << ") - " << g.why << "\n";
     out << "  cycles    = " << g.profile.cycles << " vs tierlint's "
@@ -51,24 +60,42 @@ std::string CalibrationText(const CalibrationReport& report, size_t worst) {
         out << (i ? ", " : " ") << g.profile.not_printed[i];
       out << "\n";
     }
-    out << "                        train                           held out\n";
-    out << "                        n     rho  med.err   ratio       n     rho  med.err   ratio\n";
+    char header[160];
+    std::snprintf(header, sizeof header, "  %-20s    %-28s    %-28s    %s\n", "", "train",
+                  "held out", apart ? report.apart_label.c_str() : "");
+    out << header;
+    const std::string columns = "   n     rho  med.err   ratio";
+    out << "  " << std::string(20, ' ') << "  " << columns << "  " << columns
+        << (apart ? "  " + columns : "") << "\n";
     struct Row {
       const char* name;
       Agreement QuantitySummary::*field;
     };
     const Row rows[] = {{"cycles", &QuantitySummary::cycles},
+                        {"cycles scaled", &QuantitySummary::scaled_cycles},
+                        {"op count scaled", &QuantitySummary::baseline_cycles},
                         {"registers", &QuantitySummary::registers},
                         {"complex", &QuantitySummary::complex},
                         {"texture", &QuantitySummary::texture},
                         {"occupancy", &QuantitySummary::occupancy}};
     for (const Row& r : rows) {
-      if ((g.before_train.*r.field).count + (g.before_held_out.*r.field).count == 0) continue;
-      line(std::string(r.name) + (report.fitted ? " before" : ""), g.before_train.*r.field,
-           g.before_held_out.*r.field);
-      if (report.fitted)
-        line(std::string(r.name) + " after", g.after_train.*r.field, g.after_held_out.*r.field);
+      if ((g.before_train.*r.field).count + (g.before_held_out.*r.field).count +
+              (g.before_apart.*r.field).count ==
+          0)
+        continue;
+      const bool baseline = r.field == &QuantitySummary::baseline_cycles;
+      const bool twice = report.fitted && !baseline;
+      line(std::string(r.name) + (twice ? " before" : ""), g.before_train.*r.field,
+           g.before_held_out.*r.field, g.before_apart.*r.field);
+      if (twice)
+        line(std::string(r.name) + " after", g.after_train.*r.field, g.after_held_out.*r.field,
+             g.after_apart.*r.field);
     }
+    out << "  scaled = times one factor fitted on the training shaders (reference / quantity, "
+           "median): cycles x"
+        << FormatFixedOrNa(report.fitted ? g.after_factor : g.before_factor, 3) << ", op count x"
+        << FormatFixedOrNa(g.baseline_factor, 3)
+        << "; the op count (simple + complex ALU ops + fetches) is the baseline to beat\n";
     const QuantitySummary& q = report.fitted ? g.after_train : g.before_train;
     const QuantitySummary& qh = report.fitted ? g.after_held_out : g.before_held_out;
     if (q.spill_pairs + qh.spill_pairs) {
@@ -80,7 +107,8 @@ std::string CalibrationText(const CalibrationReport& report, size_t worst) {
     out << "  worst cycles" << (report.fitted ? " after the fit" : "") << ":\n";
     for (const ShaderResult* s : WorstShaders(report, g, worst)) {
       const ModelNumbers& n = report.fitted ? s->after : s->before;
-      out << "    " << s->shader << (s->held_out ? " (held out)" : "") << ": reference "
+      out << "    " << s->shader << (s->held_out ? " (held out)" : "")
+          << (s->apart ? " (" + report.apart_label + ")" : "") << ": reference "
           << FormatShort(s->ref_cycles) << ", tierlint " << FormatFixedOrNa(n.cycles, 1) << " ("
           << FormatPercent(RelativeError(n.cycles, s->ref_cycles)) << " off; alu "
           << FormatFixedOrNa(n.alu, 1) << ", tex " << FormatFixedOrNa(n.tex, 1) << ")";

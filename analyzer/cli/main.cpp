@@ -243,6 +243,9 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       ->add_option("--against", calibrate.options.reference,
                    "Reference: a shader-db CSV or a malioc --format json report")
       ->required();
+  OneValueEach(calibrate_cmd->add_option(
+      "--check-on", calibrate.options.check_on,
+      "Another reference (e.g. real shaders), never fitted, reported apart; repeatable"));
   calibrate_cmd->add_option("--gpu", calibrate.options.gpu, "GPU model id")->required();
   OneValueEach(calibrate_cmd
                    ->add_option("--target", calibrate.options.targets,

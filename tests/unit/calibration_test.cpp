@@ -2,6 +2,7 @@
 // data with known answers, the fit recovering numbers from data a known model
 // generated, and a whole run on a small fixture.
 #include <cmath>
+#include <map>
 
 #include "calibration/fit.h"
 #include "calibration/json_report.h"
@@ -341,6 +342,68 @@ TEST(CalibrationRun, ComparesAndFitsTheSmallFixture) {
   EXPECT_EQ(json["schema"]["name"], "tierlint-calibration");
   EXPECT_EQ(json["groups"][0]["proxies"]["cycles"]["column"], "inst");
   EXPECT_FALSE(CalibrationText(*report).empty());
+}
+
+// The baseline a model has to beat: the plain op count times one factor the
+// training shaders fit. It is reported beside the model on every part, and a
+// --check-on reference (real shaders) is a part of its own that no fit sees.
+TEST(CalibrationRun, BaselineAndCheckOnReferenceAreReportedApart) {
+  CalibrateOptions options;
+  options.reference = DataDir() + "/stats_small.csv";
+  options.gpu = "adreno-3x0";
+  options.holdout = "none";
+  options.fit = true;
+  options.min_shaders = 2;
+  auto alone = Calibrate(options);
+  ASSERT_TRUE(alone) << alone.error();
+  options.check_on = {DataDir() + "/real_small.csv"};
+  auto report = Calibrate(options);
+  ASSERT_TRUE(report) << report.error();
+  EXPECT_EQ(report->apart_label, "real");
+  // The fit never sees the apart shaders: the same model comes out.
+  EXPECT_EQ(report->model_document, alone->model_document);
+
+  const GroupReport& frag = report->groups[0];
+  EXPECT_EQ(frag.train, 4u);
+  EXPECT_EQ(frag.apart, 2u);
+  // The factor is the training shaders' median of reference / op count.
+  std::vector<double> ratios;
+  std::map<std::string, double> train_ratio;
+  for (const ShaderResult& s : report->shaders)
+    if (s.stage == Stage::kFragment && !s.apart && s.error.empty()) {
+      ASSERT_GT(s.op_count, 0) << s.shader;
+      ratios.push_back(s.ref_cycles / s.op_count);
+      train_ratio[s.shader] = s.op_count / s.ref_cycles;
+    }
+  EXPECT_DOUBLE_EQ(frag.baseline_factor, Median(ratios));
+  // One factor changes the size, never the order.
+  EXPECT_DOUBLE_EQ(frag.after_train.scaled_cycles.spearman, frag.after_train.cycles.spearman);
+  // The apart references are twice the training ones for the same shaders, so
+  // the baseline (fitted on training) is half as large against them.
+  ASSERT_EQ(frag.after_apart.baseline_cycles.count, 2u);
+  const double expected = 0.5 * frag.baseline_factor *
+                          (train_ratio["shaders/mad4.frag"] + train_ratio["shaders/mad16.frag"]) /
+                          2;
+  EXPECT_NEAR(frag.after_apart.baseline_cycles.median_ratio, expected, 1e-9);
+  for (const ShaderResult& s : report->shaders)
+    if (s.apart) EXPECT_FALSE(s.held_out) << s.shader;
+  const std::string text = CalibrationText(*report);
+  EXPECT_NE(text.find("op count scaled"), std::string::npos) << text;
+  EXPECT_NE(text.find("reported apart (real)"), std::string::npos) << text;
+  EXPECT_EQ(CalibrationJson(*report)["groups"][0]["shaders"]["apart"], 2);
+}
+
+TEST(CalibrationRun, CheckOnReferenceWithoutTheTargetNamesItsFile) {
+  CalibrateOptions options;
+  options.reference = DataDir() + "/stats_small.csv";
+  options.gpu = "mali-400-mp";
+  options.targets = {"lima-pp"};
+  options.check_on = {DataDir() + "/real_small.csv"};
+  auto report = Calibrate(options);
+  ASSERT_FALSE(report);
+  EXPECT_NE(report.error().find("real_small.csv: error: no rows for target 'lima-pp'"),
+            std::string::npos)
+      << report.error();
 }
 
 TEST(CalibrationRun, MaliocReportOfTheModelsCore) {
