@@ -11,14 +11,16 @@ PipeCycles StaticPipeCycles(ShaderAnalysis& analysis, const StageModel& stage) {
   const ControlFlow& cfg = analysis.control_flow();
   PipeCycles sum;
   sum.overlap = stage.pipe_overlap.value;
+  // Every block once, a loop the front end left rolled too: the compiler's
+  // static count has its body once, whatever its trip count (multiplying it
+  // out made raylib's 20,000-iteration Mandelbrot loop 18,000x high).
   for (uint32_t b = 0; b < cfg.block_count(); ++b) {
-    const double m = cfg.LoopMultiplier(b);
     const PipeCycles c = BlockCycles(analysis, b, stage);
-    sum.alu += c.alu * m;
-    sum.alu_simple += c.alu_simple * m;
-    sum.alu_complex += c.alu_complex * m;
-    sum.tex += c.tex * m;
-    sum.varying += c.varying * m;
+    sum.alu += c.alu;
+    sum.alu_simple += c.alu_simple;
+    sum.alu_complex += c.alu_complex;
+    sum.tex += c.tex;
+    sum.varying += c.varying;
   }
   return sum;
 }
@@ -32,10 +34,7 @@ double PredictCycles(ShaderAnalysis& analysis, const StageModel& stage, CyclesMe
 }
 
 PathCounts StaticCounts(ShaderAnalysis& analysis) {
-  const ControlFlow& cfg = analysis.control_flow();
-  std::vector<double> multiplicity(cfg.block_count());
-  for (uint32_t b = 0; b < cfg.block_count(); ++b) multiplicity[b] = cfg.LoopMultiplier(b);
-  return analysis.op_counts().Sum(multiplicity);
+  return analysis.op_counts().Sum(std::vector<double>(analysis.control_flow().block_count(), 1.0));
 }
 
 StageModel AsCompiled(const StageModel& stage, const RelaxedPrecision& relaxed) {

@@ -24,9 +24,9 @@
 
 namespace tierlint {
 
-// The model's pipes on the code the compiler emits: every block once, loops
-// with a constant trip count unrolled (Mesa unrolls them; shader-db counts
-// static code), per core.
+// The model's pipes on the code the compiler emits, per core: every block
+// once. Short constant-trip loops are unrolled by the front end as Mesa unrolls
+// them; a loop left rolled counts its body once, as shader-db's static counts do.
 PipeCycles StaticPipeCycles(ShaderAnalysis& analysis, const StageModel& stage);
 // The cycles to compare with a reference cycle proxy.
 double PredictCycles(ShaderAnalysis& analysis, const StageModel& stage, CyclesMeasure measure,

@@ -234,6 +234,32 @@ std::string Mix(int mads, int rsqs, int exps) {
          body + "  o = c;\n}\n";
 }
 
+// A loop too long to unroll stays rolled in the compiler's code: its static
+// count (what shader-db prints) has the body once, whatever the trip count.
+std::string RolledLoop(int trips) {
+  return "#version 310 es\nprecision highp float;\nuniform vec4 k;\n"
+         "layout(location=0) in vec4 v;\nlayout(location=0) out vec4 o;\nvoid main() {\n"
+         "  vec4 c = v;\n  for (int i = 0; i < " +
+         std::to_string(trips) + "; ++i) c = c * k + v;\n  o = c;\n}\n";
+}
+
+TEST(CalibrationStatic, RolledLoopCountsItsBodyOnce) {
+  auto models = LoadModels();
+  ASSERT_TRUE(models) << models.error();
+  const StageModel& stage = models->Find("adreno-3x0")->fragment;
+  AnalyzedInput hundred = AnalyzeOk(RolledLoop(100));
+  AnalyzedInput thousand = AnalyzeOk(RolledLoop(1000));
+  AnalyzedInput unrolled = AnalyzeOk(RolledLoop(4));
+  const double rolled_cycles = StaticPipeCycles(*hundred.analysis, stage).alu;
+  EXPECT_GT(rolled_cycles, 0);
+  EXPECT_DOUBLE_EQ(rolled_cycles, StaticPipeCycles(*thousand.analysis, stage).alu);
+  EXPECT_DOUBLE_EQ(StaticCounts(*hundred.analysis).alu.Sum().simple,
+                   StaticCounts(*thousand.analysis).alu.Sum().simple);
+  // A short loop is unrolled as Mesa unrolls it: four bodies, more static code.
+  EXPECT_GT(StaticCounts(*unrolled.analysis).alu.Sum().simple,
+            StaticCounts(*hundred.analysis).alu.Sum().simple);
+}
+
 TEST(CalibrationFit, RecoversTheNumbersThatGeneratedTheData) {
   auto models = LoadModels();
   ASSERT_TRUE(models) << models.error();
