@@ -59,7 +59,7 @@ double PredictRegisters(ShaderAnalysis& analysis, const GpuModel& model, const T
 
 namespace {
 
-enum class Kind { kChoice, kRate, kCycles, kMultiplier, kFraction, kCount };
+enum class Kind { kChoice, kRate, kCycles, kMultiplier, kFraction, kCount, kSlots };
 
 // One number (or, for complex_issue, one documented choice) the fit may move.
 struct Param {
@@ -113,6 +113,12 @@ std::vector<Param> Params() {
   p.push_back(
       SourcedParam("texture.cube_lod_multiplier", Kind::kMultiplier, false,
                    [](StageModel& s) -> Sourced& { return s.texture.cube_lod_multiplier; }));
+  // Additive issue slots, from 0: fitted on a grid of their own (Candidates).
+  p.push_back(SourcedParam("alu.per_shader_slots", Kind::kSlots, false,
+                           [](StageModel& s) -> Sourced& { return s.alu.per_shader_slots; }));
+  p.push_back(
+      SourcedParam("texture.alu_slots_per_fetch", Kind::kSlots, false,
+                   [](StageModel& s) -> Sourced& { return s.texture.alu_slots_per_fetch; }));
   p.push_back(SourcedParam("pipe_overlap", Kind::kFraction, false,
                            [](StageModel& s) -> Sourced& { return s.pipe_overlap; }));
   p.push_back(
@@ -137,6 +143,8 @@ std::pair<double, double> Bounds(Kind kind) {
       return {0, 1};
     case Kind::kCount:
       return {1, 4};
+    case Kind::kSlots:
+      return {0, 64};
   }
   return {0, 1};
 }
@@ -147,7 +155,8 @@ std::pair<double, double> Bounds(Kind kind) {
 std::pair<double, double> Limits(const Param& p, const StageModel& current, double start,
                                  double max_factor, bool relaxed_fp32_rate) {
   auto [lo, hi] = Bounds(p.kind);
-  if (p.kind != Kind::kFraction && p.kind != Kind::kCount && p.kind != Kind::kChoice && start > 0) {
+  if (p.kind != Kind::kFraction && p.kind != Kind::kCount && p.kind != Kind::kChoice &&
+      p.kind != Kind::kSlots && start > 0) {
     lo = std::max(lo, start / max_factor);
     hi = std::min(hi, start * max_factor);
   }
@@ -169,6 +178,14 @@ std::vector<double> Candidates(const Param& p, const StageModel& current, double
     return out;
   }
   if (p.kind == Kind::kCount) return {1, 2, 4};
+  // Slots add to every shader rather than scale its cost: half slots up to 4
+  // (a fetch's share of a bundle), whole ones beyond, up to the schema's 64.
+  if (p.kind == Kind::kSlots) {
+    for (int half = 0; half <= 8; ++half) out.push_back(half * 0.5);
+    for (int slots = 5; slots <= 16; ++slots) out.push_back(slots);
+    for (int slots = 18; slots <= 64; slots += 2) out.push_back(slots);
+    return out;
+  }
   const auto [lo, hi] = Limits(p, current, start, max_factor, relaxed_fp32_rate);
   const double value = p.read(current);
   for (int k = -8; k <= 8; ++k) out.push_back(std::clamp(value * std::pow(2.0, k / 4.0), lo, hi));
@@ -275,7 +292,7 @@ StageFit FitStage(const GpuModel& model, Stage stage, const TierBudget& budget,
 
   // A number is fitted when enough training shaders exercise it: their
   // compared quantity moves by 2% or more when the number is doubled or
-  // halved (a choice: flipped; a fraction: moved by 0.25).
+  // halved (a choice: flipped; a fraction: moved by 0.25; slots: by 2).
   auto exercising = [&](const Param& p) {
     std::vector<StageModel> probes;
     const double v = p.read(start);
@@ -286,6 +303,11 @@ StageFit FitStage(const GpuModel& model, Stage stage, const TierBudget& budget,
       for (double d : {-0.25, 0.25}) {
         probes.push_back(start);
         set(probes.back(), p, std::clamp(v + d, 0.0, 1.0));
+      }
+    } else if (p.kind == Kind::kSlots) {
+      for (double d : {-2.0, 2.0}) {
+        probes.push_back(start);
+        set(probes.back(), p, std::max(v + d, 0.0));
       }
     } else {
       for (double f : {0.5, 2.0}) {

@@ -56,6 +56,11 @@ std::string FitSource(const CalibrationReport& report, const GroupReport& group,
   return s.str();
 }
 
+// The numbers a model file may leave out (0 slots); the fit writes them in.
+bool IsSlotsKey(const std::string& key) {
+  return key == "alu.per_shader_slots" || key == "texture.alu_slots_per_fetch";
+}
+
 std::string FitNote(const CalibrationReport& report, const GroupReport& group, const StageFit& fit,
                     const FittedValue& v, const Sourced& previous) {
   const bool registers = v.key.rfind("registers.", 0) == 0;
@@ -68,6 +73,9 @@ std::string FitNote(const CalibrationReport& report, const GroupReport& group, c
   else if (v.key == "pipe_overlap")
     s << "grid search (0 to 1 in steps of 0.05) with the other numbers (coordinate descent) for "
          "the lowest";
+  else if (IsSlotsKey(v.key))
+    s << "grid search (0 to 4 slots in halves, then whole slots up to 64) with the other numbers "
+         "(coordinate descent) for the lowest";
   else if (registers)
     s << "tried 1, 2 and 4 for the lowest";
   else
@@ -150,7 +158,12 @@ Result<std::string> FittedModelDocument(const CalibrationReport& report, const G
       }
       for (const std::string& pointer : pointers) {
         const Json::json_pointer at("/stages/" + std::string(StageKey(stage)) + pointer);
-        if (!doc.contains(at)) return Error{"internal error: the model has no " + at.to_string()};
+        // The issue-slot numbers are optional in a model file: the fit adds them.
+        if (!doc.contains(at) && !IsSlotsKey(v.key))
+          return Error{"internal error: the model has no " + at.to_string()};
+        if (!doc.contains(at))
+          doc[at] = {{"source", "not in the model file: none charged"},
+                     {"confidence", "estimated"}};
         Sourced previous;
         previous.source = doc[at].value("source", "");
         previous.confidence = doc[at].value("confidence", "");

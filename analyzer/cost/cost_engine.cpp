@@ -85,10 +85,20 @@ double FetchCycles(const TextureFetch& fetch, const StageModel& stage) {
   return weight / Positive(t.bilinear_per_cycle.value);
 }
 
+double IssueSlotCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
+  const BlockWork& work = analysis.op_counts().blocks()[block];
+  // The first block of a SPIR-V function is its entry: every run passes it
+  // once, so the per-shader slots are charged there (and so to every path).
+  const double fixed = block == 0 ? stage.alu.per_shader_slots.value : 0;
+  const double slots =
+      fixed + static_cast<double>(work.fetches.size()) * stage.texture.alu_slots_per_fetch.value;
+  return slots / Positive(stage.alu.lanes_per_core.value);
+}
+
 PipeCycles BlockCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
   const BlockWork& work = analysis.op_counts().blocks()[block];
   PipeCycles c;
-  c.alu_simple = SimpleCycles(work.alu, stage);
+  c.alu_simple = SimpleCycles(work.alu, stage) + IssueSlotCycles(analysis, block, stage);
   c.alu_complex = ComplexCycles(work.alu, stage);
   c.alu = stage.alu.complex_issue == ComplexIssue::kShared ? c.alu_simple + c.alu_complex
                                                            : std::max(c.alu_simple, c.alu_complex);

@@ -64,6 +64,10 @@ PipeCycles BlockCycles(ShaderAnalysis& analysis, uint32_t block, const StageMode
 double SimpleCycles(const AluByPrecision& alu, const StageModel& stage);
 double ComplexCycles(const AluByPrecision& alu, const StageModel& stage);
 double FetchCycles(const TextureFetch& fetch, const StageModel& stage);
+// ALU-pipe cycles per core of the issue slots a block takes beside its ALU
+// work: the model's per-shader slots (entry block) and each fetch's slots in
+// the ALU stream; part of BlockCycles' alu_simple.
+double IssueSlotCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage);
 
 GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const TierBudget& budget);
 

@@ -136,6 +136,16 @@ Sourced ReadSourced(const json& j) {
   return s;
 }
 
+// An issue-slot number the schema makes optional: absent, the model charges
+// none, and says so where the number is listed.
+Sourced ReadOptionalSlots(const json& parent, const char* key) {
+  if (parent.contains(key)) return ReadSourced(parent.at(key));
+  Sourced none;
+  none.source = "not in the model file: none charged";
+  none.confidence = "estimated";
+  return none;
+}
+
 StageModel ReadStage(const json& j) {
   StageModel stage;
   const json& alu = j.at("alu");
@@ -156,6 +166,7 @@ StageModel ReadStage(const json& j) {
         ReadSourced(alu.at("complex_cycles").at(ComplexOpName(static_cast<ComplexOp>(k))));
   stage.alu.fused_mad = alu.at("fused_mad").get<bool>();
   stage.alu.removes_dead_lanes = alu.at("removes_dead_lanes").get<bool>();
+  stage.alu.per_shader_slots = ReadOptionalSlots(alu, "per_shader_slots");
 
   const json& precision = j.at("precision");
   const std::string mode = precision.at("mode").get<std::string>();
@@ -175,6 +186,7 @@ StageModel ReadStage(const json& j) {
   stage.texture.cube_lod_multiplier = ReadSourced(texture.at("cube_lod_multiplier"));
   stage.texture.nonconstant_lod_multiplier = ReadSourced(texture.at("nonconstant_lod_multiplier"));
   stage.texture.dependent_multiplier = ReadSourced(texture.at("dependent_multiplier"));
+  stage.texture.alu_slots_per_fetch = ReadOptionalSlots(texture, "alu_slots_per_fetch");
   const std::string cube_lod = texture.at("cube_lod").get<std::string>();
   stage.texture.cube_lod = cube_lod == "core"        ? CubeLodSupport::kCore
                            : cube_lod == "extension" ? CubeLodSupport::kExtension

@@ -47,6 +47,9 @@ struct StageModel {
     std::array<Sourced, kComplexOpCount> complex_cycles;
     bool fused_mad = true;
     bool removes_dead_lanes = false;
+    // Issue slots per thread every run pays (ir3's preamble and end); 0 when
+    // the file has none.
+    Sourced per_shader_slots;
     bool is_vector() const {
       return organisation == AluOrganisation::kVec4 || organisation == AluOrganisation::kWideVector;
     }
@@ -59,6 +62,8 @@ struct StageModel {
   struct Texture {
     Sourced bilinear_per_cycle, trilinear_multiplier, cube_multiplier, cube_lod_multiplier,
         nonconstant_lod_multiplier, dependent_multiplier;
+    // Issue slots per thread one fetch takes in the ALU stream; 0 when absent.
+    Sourced alu_slots_per_fetch;
     CubeLodSupport cube_lod = CubeLodSupport::kCore;
   } texture;
   struct Varyings {

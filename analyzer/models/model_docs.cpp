@@ -179,6 +179,12 @@ std::vector<Row> StageRows(const StageModel& stage) {
                   std::string(alu.fused_mad ? "true" : "false") + " / " +
                       (alu.removes_dead_lanes ? "true" : "false"),
                   "", "see the notes"});
+  // The optional issue-slot numbers, listed where the file charges some.
+  if (alu.per_shader_slots.value > 0)
+    rows.push_back(SourcedRow("per_shader_slots", "alu.per_shader_slots", alu.per_shader_slots));
+  if (stage.texture.alu_slots_per_fetch.value > 0)
+    rows.push_back(SourcedRow("alu_slots_per_fetch", "texture.alu_slots_per_fetch",
+                              stage.texture.alu_slots_per_fetch));
   const StageModel::Texture& tex = stage.texture;
   rows.push_back(SourcedRow("bilinear", "texture.bilinear_per_cycle", tex.bilinear_per_cycle));
   AddJoined(&rows, "trilinear_cube", "trilinear / cube multiplier", " / ",

@@ -112,6 +112,50 @@ TEST(CostEngine, PartialOverlapAddsTheOtherPipes) {
   EXPECT_DOUBLE_EQ(s.longest.estimated(), 4);
 }
 
+// Issue slots beside the arithmetic: a shader that only copies its input
+// still pays the per-shader slots (ir3's bary.f, output moves and end), once
+// on every path; each fetch adds its slots in the ALU stream. Per thread, so
+// a core with 4 lanes pays a quarter of them per fragment.
+TEST(CostEngine, PerShaderAndPerFetchSlotsAreChargedToTheAluPipe) {
+  auto copy = AnalyzeOk(
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\n"
+      "layout(location=0) out vec4 o;\nvoid main() { o = v; }\n");
+  GpuModel model = MakeModel(AluOrganisation::kScalar);
+  EXPECT_DOUBLE_EQ(ScoreOnModel(*copy.analysis, model, Budget()).longest.alu, 0);
+  model.fragment.alu.per_shader_slots = S(6);
+  model.fragment.alu.lanes_per_core = S(4);
+  const GpuScore copied = ScoreOnModel(*copy.analysis, model, Budget());
+  EXPECT_DOUBLE_EQ(copied.longest.alu, 6.0 / 4);
+  EXPECT_DOUBLE_EQ(copied.shortest.alu, 6.0 / 4);
+  EXPECT_DOUBLE_EQ(copied.total.alu, 6.0 / 4);
+
+  auto input = AnalyzeOk(kShader);  // 10 scalar ops at 2 per cycle, 1 rsq, 1 fetch
+  const double without = ScoreOnModel(*input.analysis, model, Budget()).longest.alu_simple;
+  model.fragment.texture.alu_slots_per_fetch = S(2);
+  const GpuScore fetched = ScoreOnModel(*input.analysis, model, Budget());
+  EXPECT_DOUBLE_EQ(fetched.longest.alu_simple, without + 2.0 / 4);
+  EXPECT_DOUBLE_EQ(fetched.longest.tex, 1.0 / 1);  // the texture unit's own time is unchanged
+}
+
+// The bundled models that charge slots do so on a shader with no arithmetic.
+TEST(CostEngine, BundledPerShaderSlotsMakeACopyShaderCostSomething) {
+  auto models = LoadModels();
+  ASSERT_TRUE(models) << models.error();
+  auto copy = AnalyzeOk(
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\n"
+      "layout(location=0) out vec4 o;\nvoid main() { o = v; }\n");
+  size_t charging = 0;
+  for (const GpuModel& m : models->models) {
+    const double slots = m.fragment.alu.per_shader_slots.value;
+    if (slots <= 0) continue;
+    ++charging;
+    const GpuScore s = ScoreOnModel(*copy.analysis, m, models->budget(m.tier));
+    EXPECT_DOUBLE_EQ(s.longest.alu, slots / m.fragment.alu.lanes_per_core.value) << m.id;
+    EXPECT_FALSE(m.fragment.alu.per_shader_slots.source.empty()) << m.id;
+  }
+  EXPECT_GT(charging, 0u);
+}
+
 TEST(CostEngine, UnfusedPipePaysForTheAdd) {
   auto input = AnalyzeOk(
       "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\nuniform vec4 a;\n"
