@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <map>
+#include <mutex>
 #include <set>
 #include <thread>
 
@@ -99,6 +101,23 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
   return j.dump();
 }
 
+// Runs body(0) ... body(count - 1) on up to `jobs` threads (the calling one
+// alone for one job), each index once.
+void ParallelFor(size_t count, size_t jobs, const std::function<void(size_t)>& body) {
+  std::atomic<size_t> next{0};
+  const auto drain = [&] {
+    for (size_t k = next++; k < count; k = next++) body(k);
+  };
+  const size_t threads_wanted = std::max<size_t>(1, std::min(jobs, count));
+  if (threads_wanted <= 1) {
+    drain();
+    return;
+  }
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < threads_wanted; ++t) threads.emplace_back(drain);
+  for (std::thread& t : threads) t.join();
+}
+
 // Each compile worker would build glslang's built-in tables for the languages
 // of the inputs it gets (60-150 ms each): the spawner builds them once, before
 // it forks the workers, which share them. A cached input is read here too:
@@ -180,67 +199,73 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   const std::string fingerprint = RunFingerprint(options, models, selected);
   ResultCache cache(options.cache_dir);
   std::vector<FileResult> results(files.size());
-  std::atomic<size_t> next{0}, done{0};
-  auto worker = [&] {
-    for (size_t w = next++; w < work.size(); w = next++) {
-      const size_t i = work[w];
-      std::optional<StageTimer> reading(RunStage::kReadInputs);
-      const std::optional<std::string> bytes = ReadFile(files[i]);
-      const bool ok = bytes.has_value();
-      const std::string key = HashHex(fingerprint + "\n" + config_text[i] + "\n" + files[i] + "\n" +
-                                      std::to_string(i) + "\n" + bytes.value_or(""));
-      reading.reset();
-      bool hit = false;
-      if (ok && cache.enabled()) {
-        const StageTimer timer(RunStage::kCacheLoad);
-        if (auto cached = cache.Load(key)) {
-          try {
-            FileResult r = FileResultFromJson(*cached);
-            // An included file that changed invalidates the entry.
-            bool fresh = true;
-            for (const auto& [path, hash] : r.included) {
-              const std::optional<std::string> now = ReadFile(path);
-              if (!now || HashHex(*now) != hash) fresh = false;
-            }
-            if (fresh) {
-              results[i] = std::move(r);
-              hit = true;
-            }
-          } catch (const std::exception&) {
-            // A corrupt entry is recomputed.
-          }
-        }
-      }
-      if (!hit) {
-        {
-          const StageTimer timer(RunStage::kAnalysisAndScore);
-          results[i] = ProcessFile(files[i], i, options, models, selected, baseline_scores,
-                                   *file_configs[i]);
-        }
-        // A crash or a timeout depends on --timeout and the machine's load: not cached.
-        const bool faulted =
-            std::any_of(results[i].entries.begin(), results[i].entries.end(), [](const Json& e) {
-              return e.value("status", "") == "crashed" || e.value("status", "") == "timeout";
-            });
-        if (ok && cache.enabled() && !faulted) {
-          const StageTimer timer(RunStage::kCacheStore);
-          cache.Store(key, FileResultToJson(results[i]));
-        }
-      }
-      const size_t finished = ++done;
-      if (options.progress) options.progress(finished, work.size(), files[i]);
-    }
+  // Two passes: the cache first (every file read and hashed, its entry
+  // loaded), then the analysis of the files it did not have. The compile
+  // workers are warmed for those only, and a re-run of an unchanged tree
+  // starts no worker at all.
+  std::vector<std::string> keys(files.size());
+  std::vector<char> readable(files.size(), 0);
+  std::vector<size_t> misses;
+  std::mutex misses_mutex;
+  std::atomic<size_t> done{0};
+  const auto finished = [&](size_t i) {
+    const size_t count = ++done;
+    if (options.progress) options.progress(count, work.size(), files[i]);
   };
-  const size_t jobs = std::max<size_t>(1, std::min<size_t>(options.jobs, work.size()));
-  if (jobs > 1 && options.input.compile.isolation)
-    WarmUpWorkers(*options.input.compile.isolation, work, files, file_configs, options.input);
-  if (jobs <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (size_t t = 0; t < jobs; ++t) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
-  }
+  ParallelFor(work.size(), options.jobs, [&](size_t w) {
+    const size_t i = work[w];
+    std::optional<StageTimer> reading(RunStage::kReadInputs);
+    const std::optional<std::string> bytes = ReadFile(files[i]);
+    readable[i] = bytes.has_value();
+    keys[i] = HashHex(fingerprint + "\n" + config_text[i] + "\n" + files[i] + "\n" +
+                      std::to_string(i) + "\n" + bytes.value_or(""));
+    reading.reset();
+    if (readable[i] && cache.enabled()) {
+      const StageTimer timer(RunStage::kCacheLoad);
+      if (auto cached = cache.Load(keys[i])) {
+        try {
+          FileResult r = FileResultFromJson(*cached);
+          // An included file that changed invalidates the entry.
+          bool fresh = true;
+          for (const auto& [path, hash] : r.included) {
+            const std::optional<std::string> now = ReadFile(path);
+            if (!now || HashHex(*now) != hash) fresh = false;
+          }
+          if (fresh) {
+            results[i] = std::move(r);
+            finished(i);
+            return;
+          }
+        } catch (const std::exception&) {
+          // A corrupt entry is recomputed.
+        }
+      }
+    }
+    const std::lock_guard<std::mutex> lock(misses_mutex);
+    misses.push_back(i);
+  });
+  std::sort(misses.begin(), misses.end());
+
+  if (options.jobs > 1 && misses.size() > 1 && options.input.compile.isolation)
+    WarmUpWorkers(*options.input.compile.isolation, misses, files, file_configs, options.input);
+  ParallelFor(misses.size(), options.jobs, [&](size_t m) {
+    const size_t i = misses[m];
+    {
+      const StageTimer timer(RunStage::kAnalysisAndScore);
+      results[i] =
+          ProcessFile(files[i], i, options, models, selected, baseline_scores, *file_configs[i]);
+    }
+    // A crash or a timeout depends on --timeout and the machine's load: not cached.
+    const bool faulted =
+        std::any_of(results[i].entries.begin(), results[i].entries.end(), [](const Json& e) {
+          return e.value("status", "") == "crashed" || e.value("status", "") == "timeout";
+        });
+    if (readable[i] && cache.enabled() && !faulted) {
+      const StageTimer timer(RunStage::kCacheStore);
+      cache.Store(keys[i], FileResultToJson(results[i]));
+    }
+    finished(i);
+  });
 
   const StageTimer timer(RunStage::kReport);
   Json report;
@@ -278,7 +303,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
     for (const auto& [f, file, variant] : r.findings) findings.Add(f, file, variant);
     for (Suppression& s : r.suppressions) suppressions.push_back(std::move(s));
   }
-  report["inputs"] = inputs;
+  report["inputs"] = std::move(inputs);
   if (options.lint) {
     findings.ApplySuppressions(suppressions);
     report["findings"] = findings.ToJson(model_order);
