@@ -204,7 +204,8 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   // workers are warmed for those only, and a re-run of an unchanged tree
   // starts no worker at all.
   std::vector<std::string> keys(files.size());
-  std::vector<char> readable(files.size(), 0);
+  // Not vector<bool>: threads write their own slots, which must not share bytes.
+  std::vector<uint8_t> readable(files.size(), 0);
   std::vector<size_t> misses;
   std::mutex misses_mutex;
   std::atomic<size_t> done{0};
@@ -216,7 +217,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
     const size_t i = work[w];
     std::optional<StageTimer> reading(RunStage::kReadInputs);
     const std::optional<std::string> bytes = ReadFile(files[i]);
-    readable[i] = bytes.has_value();
+    readable[i] = bytes.has_value() ? 1 : 0;
     keys[i] = HashHex(fingerprint + "\n" + config_text[i] + "\n" + files[i] + "\n" +
                       std::to_string(i) + "\n" + bytes.value_or(""));
     reading.reset();
