@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/json.h"
@@ -197,6 +198,10 @@ class Server {
         return;
       }
       if (!IsCurrent(doc->second)) {
+        // Read the request's numbers now: a field of the wrong type is this
+        // request's error (Dispatch answers it) before it waits, not an
+        // exception on the analysis thread when its answer is due.
+        RequestedLines(method, params);
         waiting_.push_back({id, method, params, uri});
         return;
       }
@@ -304,17 +309,26 @@ class Server {
     return doc.analysis && doc.analysis_revision == doc.revision &&
            doc.analysis_settings == settings_generation_ && !doc.wanted;
   }
-  // Under mutex_, for a document whose analysis is current.
-  Json Answer(const std::string& method, const Json& params, const Document& doc) const {
-    const Json position = params.value("position", Json::object());
-    if (method == "textDocument/hover")
-      return LineCostHover(*doc.analysis, doc.text, position.value("line", 0));
+  // The lines a hover or inlay-hint request asks about (first, last); throws
+  // nlohmann's type_error on a field of the wrong type.
+  static std::pair<int, int> RequestedLines(const std::string& method, const Json& params) {
+    if (method == "textDocument/hover") {
+      const int line = params.value("position", Json::object()).value("line", 0);
+      return {line, line};
+    }
     if (method == "textDocument/inlayHint") {
       const Json range = params.value("range", Json::object());
-      return InlayHints(*doc.analysis, doc.text, settings_,
-                        range.value("start", Json::object()).value("line", 0),
-                        range.value("end", Json::object()).value("line", 1 << 30));
+      return {range.value("start", Json::object()).value("line", 0),
+              range.value("end", Json::object()).value("line", 1 << 30)};
     }
+    return {0, 0};
+  }
+  // Under mutex_, for a document whose analysis is current.
+  Json Answer(const std::string& method, const Json& params, const Document& doc) const {
+    const auto [first, last] = RequestedLines(method, params);
+    if (method == "textDocument/hover") return LineCostHover(*doc.analysis, doc.text, first);
+    if (method == "textDocument/inlayHint")
+      return InlayHints(*doc.analysis, doc.text, settings_, first, last);
     return ShaderTotalsLenses(*doc.analysis, doc.text);
   }
 
@@ -375,9 +389,15 @@ class Server {
       if (IsCurrent(doc->second)) {
         for (auto it = waiting_.begin(); it != waiting_.end();) {
           if (it->uri == next_uri) {
-            out.push_back({{"jsonrpc", "2.0"},
-                           {"id", it->id},
-                           {"result", Answer(it->method, it->params, doc->second)}});
+            Json reply = {{"jsonrpc", "2.0"}, {"id", it->id}};
+            try {
+              reply["result"] = Answer(it->method, it->params, doc->second);
+            } catch (const std::exception& e) {
+              // Never the end of the analysis thread: the request's error.
+              reply["error"] = {{"code", kInvalidParams},
+                                {"message", std::string("tierlint lsp: ") + e.what()}};
+            }
+            out.push_back(std::move(reply));
             it = waiting_.erase(it);
           } else {
             ++it;

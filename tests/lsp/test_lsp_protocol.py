@@ -239,6 +239,11 @@ rid = server.request("textDocument/hover", {"textDocument": {"uri": uri},
 server.notify("$/cancelRequest", {"id": rid})
 reply = server.response(rid, timeout=2)
 check(reply.get("error", {}).get("code") == -32800, f"cancelled: RequestCancelled: {reply}")
+# A request of the wrong shape while its document's analysis is pending (the
+# 3 s debounce): its own error at once, and the server goes on serving.
+bad = server.request("textDocument/hover", {"textDocument": {"uri": uri},
+                                            "position": {"line": "ten", "character": 0}})
+check(bad.get("error", {}).get("code") == -32602, f"pending, wrong type: invalid params: {bad}")
 # Requests after shutdown are refused; exit without shutdown is status 1.
 server.request("shutdown", None)
 late = server.request("textDocument/hover", {"textDocument": {"uri": uri},
