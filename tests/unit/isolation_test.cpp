@@ -209,6 +209,11 @@ TEST(IsolatedCompiler, AnalyzeSourceReportsTheFaultAsTheInputStatus) {
   ScopedFaults faults("crash:crash_me,hang:hang_me");
   auto pool = MakePool(0.5, 1);
   ASSERT_TRUE(pool);
+  // The workers that replace the crashed and the hung one are forked with
+  // glslang's tables built: ok.frag's compile then fits the 0.5 s limit on a
+  // loaded machine too (building them takes about that long under ASan).
+  ASSERT_TRUE(pool->WarmUp(
+      BuiltInTablesFor({"ok.frag", kShader, Stage::kFragment, SourceKind::kGlsl}, {})));
   CompileOptions options;
   options.isolation = pool.get();
   EXPECT_EQ(
