@@ -1,5 +1,7 @@
 #include "core/paths.h"
 
+#include <cctype>
+
 namespace tierlint {
 namespace fs = std::filesystem;
 
@@ -37,6 +39,21 @@ bool IsWithinFolder(const fs::path& path, const fs::path& folder) {
 bool PathEndsWith(const std::string& path, const std::string& suffix) {
   return path.size() >= suffix.size() &&
          path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string PercentEncodePath(const std::string& path) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string uri;
+  for (unsigned char c : path) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      uri += static_cast<char>(c);
+    } else {
+      uri += '%';
+      uri += kHex[c >> 4];
+      uri += kHex[c & 0xf];
+    }
+  }
+  return uri;
 }
 
 }  // namespace tierlint

@@ -26,4 +26,8 @@ std::string PathRelativeTo(const std::filesystem::path& path, const std::filesys
 // path::extension(), a file named just ".json" counts.
 bool PathEndsWith(const std::string& path, const std::string& suffix);
 
+// `path` as the path of a URI: every byte but letters, digits and "/-_.~"
+// percent-encoded (a URI has no spaces, '#' or '%' of its own).
+std::string PercentEncodePath(const std::string& path);
+
 }  // namespace tierlint

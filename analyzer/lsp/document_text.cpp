@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "core/paths.h"
+
 namespace tierlint {
 namespace {
 
@@ -89,19 +91,6 @@ std::string PathFromFileUri(const std::string& uri) {
   return path;
 }
 
-std::string FileUriFromPath(const std::string& path) {
-  static const char kHex[] = "0123456789ABCDEF";
-  std::string uri = "file://";
-  for (unsigned char c : path) {
-    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
-      uri += static_cast<char>(c);
-    } else {
-      uri += '%';
-      uri += kHex[c >> 4];
-      uri += kHex[c & 0xf];
-    }
-  }
-  return uri;
-}
+std::string FileUriFromPath(const std::string& path) { return "file://" + PercentEncodePath(path); }
 
 }  // namespace tierlint

@@ -1,7 +1,6 @@
 #include "reports/sarif.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <map>
 #include <utility>
@@ -20,22 +19,6 @@ namespace {
 
 constexpr const char* kSourceRoot = "%SRCROOT%";
 
-// A URI has no spaces, '#' or '%' of its own.
-std::string PercentEncode(const std::string& path) {
-  std::string uri;
-  static const char kHex[] = "0123456789ABCDEF";
-  for (unsigned char c : path) {
-    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
-      uri += static_cast<char>(c);
-    } else {
-      uri += '%';
-      uri += kHex[c >> 4];
-      uri += kHex[c & 0xf];
-    }
-  }
-  return uri;
-}
-
 // Report paths are relative to the working folder; with a source root they are
 // made relative to it. Either way a file outside %SRCROOT% gets an absolute
 // file URI, since a %SRCROOT%-relative "../x" or "/abs" is not a valid
@@ -43,8 +26,8 @@ std::string PercentEncode(const std::string& path) {
 Json ArtifactLocation(const std::string& file, const SarifOptions& options) {
   const std::string path =
       options.source_root.empty() ? file : PathRelativeTo(file, options.source_root);
-  if (!path.empty() && path[0] == '/') return {{"uri", "file://" + PercentEncode(path)}};
-  return {{"uri", PercentEncode(path)}, {"uriBaseId", kSourceRoot}};
+  if (!path.empty() && path[0] == '/') return {{"uri", "file://" + PercentEncodePath(path)}};
+  return {{"uri", PercentEncodePath(path)}, {"uriBaseId", kSourceRoot}};
 }
 
 std::string Level(const std::string& severity) {
@@ -154,7 +137,7 @@ Json CompileErrorResults(const Json& report, const SarifOptions& options, size_t
 Json OriginalUriBaseIds(const SarifOptions& options) {
   std::string root = std::filesystem::path(options.source_root).lexically_normal().string();
   if (root.empty() || root.back() != '/') root += '/';  // a base URI ends with '/'
-  return {{kSourceRoot, {{"uri", "file://" + PercentEncode(root)}}}};
+  return {{kSourceRoot, {{"uri", "file://" + PercentEncodePath(root)}}}};
 }
 
 }  // namespace
