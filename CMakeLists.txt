@@ -18,6 +18,7 @@ option(TIERLINT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIERLINT_BUILD_BENCH "Build the benchmarks (bench/speed.py, the Google Benchmark stages)" OFF)
 option(TIERLINT_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(TIERLINT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(TIERLINT_MIMALLOC "Link mimalloc (libmimalloc-dev) as the allocator (not with sanitizers)" ON)
 
 # UBSan's vptr check needs the typeinfo of every polymorphic class it sees, and
 # the Debian glslang libraries are built without RTTI: it is left out.
@@ -46,6 +47,20 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 # libvalijson-dev, or its headers alone, unpacked by scripts/install-deps.sh.
 find_package(valijson CONFIG REQUIRED HINTS ${PROJECT_SOURCE_DIR}/.deps/valijson/usr)
+# glslang and spirv-opt allocate and free small objects by the million: with
+# glibc's malloc, the allocator took a quarter of the CPU of a cold analysis
+# (perf, issue #18), and mimalloc cut the analysis' CPU time by ~10%. Linked as
+# a shared library ahead of libc, it replaces malloc for the whole process,
+# the Debian glslang and SPIRV-Tools code included. The sanitizers bring their
+# own allocator.
+if(TIERLINT_MIMALLOC AND NOT TIERLINT_SANITIZE AND NOT TIERLINT_FUZZ)
+  find_package(mimalloc CONFIG)
+  if(NOT mimalloc_FOUND)
+    message(FATAL_ERROR "mimalloc not found: scripts/install-deps.sh installs libmimalloc-dev "
+                        "(or configure with -DTIERLINT_MIMALLOC=OFF for glibc's allocator)")
+  endif()
+  set(TIERLINT_ALLOCATOR mimalloc)
+endif()
 
 add_subdirectory(analyzer)
 

@@ -30,13 +30,17 @@ add_library(tierlint_lib STATIC ${TIERLINT_LIB_SOURCES} ${TIERLINT_EMBEDDED} ${T
 target_include_directories(tierlint_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(tierlint_lib PUBLIC TIERLINT_VERSION="${PROJECT_VERSION}")
+if(TIERLINT_ALLOCATOR)
+  set_property(SOURCE core/allocator.cpp APPEND PROPERTY COMPILE_DEFINITIONS TIERLINT_WITH_MIMALLOC)
+endif()
 # Only the SARIF writer links to the repository (a changed URL rebuilds one file).
 set_property(SOURCE reports/sarif.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              "TIERLINT_HOMEPAGE_URL=\"${PROJECT_HOMEPAGE_URL}\"")
 target_compile_options(tierlint_lib PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_link_libraries(tierlint_lib PUBLIC
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glslang::HLSL
-  SPIRV-Tools-opt SPIRV-Tools-static nlohmann_json::nlohmann_json valijson xxhash)
+  SPIRV-Tools-opt SPIRV-Tools-static nlohmann_json::nlohmann_json valijson xxhash
+  ${TIERLINT_ALLOCATOR})
 
 add_executable(tierlint cli/main.cpp cli/commands.cpp cli/usage_errors.cpp)
 target_link_libraries(tierlint PRIVATE tierlint_lib CLI11::CLI11)

@@ -6,7 +6,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 # glslang-tools: glslang-dev's CMake config names /usr/bin/glslangValidator, which only it ships
 # (glslang-dev merely suggests it), so configuring fails without it.
 packages=(cmake ninja-build g++ glslang-dev glslang-tools spirv-tools nlohmann-json3-dev libcli11-dev
-          libxxhash-dev)
+          libxxhash-dev libmimalloc-dev)
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(libgtest-dev python3 python3-jsonschema python3-markdown pre-commit git clang clang-tidy libclang-rt-14-dev chromium chromium-driver python3-selenium bc time neovim)
 fi

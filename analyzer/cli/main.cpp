@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/usage_errors.h"
+#include "core/allocator.h"
 #include "driver/exit_status.h"
 #include "driver/interrupt.h"
 #include "lsp/lsp_server.h"
@@ -90,6 +91,7 @@ void AddCommonOptions(CLI::App* cmd, CommonArgs* args) {
 // process loudly (a signal exit CI cannot miss) rather than as a normal status.
 int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using namespace tierlint;
+  TuneAllocator();
   InstallInterruptHandlers();
   CLI::App app{"tierlint: shader cost analyzer and tier-budget linter for mobile GPUs"};
   app.set_version_flag("--version", TIERLINT_VERSION);

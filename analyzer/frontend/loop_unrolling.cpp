@@ -125,7 +125,7 @@ int UnrollConstantTripLoops(std::vector<uint32_t>* words, spv_target_env env,
   optimizer.SetMessageConsumer(
       [](spv_message_level_t, const char*, const spv_position_t&, const char*) {});
   optimizer.RegisterPass(spvtools::CreateLoopUnrollPass(/*fully_unroll=*/true));
-  optimizer.RegisterPassesFromFlags(CostPassFlags());
+  optimizer.RegisterPassesFromFlags(PostUnrollPassFlags());
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);
   std::vector<uint32_t> unrolled;

@@ -27,4 +27,22 @@ const std::vector<std::string>& CostPassFlags() {
   return kFlags;
 }
 
+const std::vector<std::string>& PostUnrollPassFlags() {
+  static const std::vector<std::string> kFlags = {
+      // The copies' induction values are constants now: fold them.
+      "--ccp",
+      "--redundancy-elimination",
+      "--combine-access-chains",
+      "--convert-local-access-chains",
+      "--eliminate-dead-code-aggressive",
+      "--ssa-rewrite",
+      "--vector-dce",
+      "--simplify-instructions",
+      "--if-conversion",
+      "--eliminate-dead-code-aggressive",
+      "--redundancy-elimination",
+      "--merge-blocks"};
+  return kFlags;
+}
+
 }  // namespace tierlint

@@ -21,4 +21,15 @@ namespace tierlint {
 // The passes, as spirv-opt flags (spvtools::Optimizer::RegisterPassesFromFlags).
 const std::vector<std::string>& CostPassFlags();
 
+// The passes that follow the unrolling of constant-trip loops
+// (frontend/loop_unrolling.h) on a module CostPassFlags() already optimized:
+// what the copies of a loop body expose (constants, common subexpressions,
+// dead code, selects, blocks to merge). Chosen the same way, taking passes out
+// of CostPassFlags() in turn while the 415 variants' profiles stayed
+// byte-identical: the inlining, SSA and access-chain passes before the first
+// --ccp, the single-block/store eliminations, dead-insert and dead-branch
+// elimination, array copy propagation and load-size reduction changed nothing
+// on an optimized module (18 of 30 passes).
+const std::vector<std::string>& PostUnrollPassFlags();
+
 }  // namespace tierlint
