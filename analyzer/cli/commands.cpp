@@ -15,8 +15,10 @@
 #include "calibration/json_report.h"
 #include "calibration/text_report.h"
 #include "core/file_io.h"
+#include "core/hash.h"
 #include "core/paths.h"
 #include "core/stage_times.h"
+#include "driver/answer_cache.h"
 #include "driver/cache.h"
 #include "driver/exit_status.h"
 #include "driver/output_file.h"
@@ -192,6 +194,70 @@ std::optional<CommandRun> PlanAndRun(const CommonArgs& args, bool lint) {
   return run;
 }
 
+std::string DiagnosticsText(const std::vector<Diagnostic>& diagnostics) {
+  std::string text;
+  for (const Diagnostic& d : diagnostics) text += FormatDiagnostic(d) + "\n";
+  return text;
+}
+
+// What a command renders from its run: the text to write and the exit status.
+struct Rendered {
+  std::string text;
+  int exit_status = kExitOk;
+};
+using Renderer = std::function<Rendered(RunResult&, const RunPlan&)>;
+
+// PlanAndRun, the rendering and the writing of an `analyze` or `lint`, with
+// the whole answer cached (driver/answer_cache.h): a re-run of unchanged
+// inputs with the same options writes and prints what the last one did, its
+// exit status too, without analyzing or rendering anything. `rendering` names
+// what the output depends on beyond the run (format, colour, SARIF root...).
+int RunAnswered(const CommonArgs& args, bool lint, const std::string& rendering,
+                const std::string& output, const Renderer& render) {
+  g_time_stages |= args.time_stages;
+  RunRequest request;
+  if (!ToRequest(args, lint, &request)) return kExitBadInput;
+  auto plan = PlanRun(request);
+  if (!plan) {
+    std::cerr << plan.error() << "\n";
+    return kExitBadInput;
+  }
+  for (const std::string& warning : (*plan)->warnings) std::cerr << warning << "\n";
+  // Relative paths in the report (and SARIF's URIs) are read from here.
+  std::error_code ec;
+  const std::string where = rendering + "\ncwd " + std::filesystem::current_path(ec).string();
+  const AnswerCache answers((*plan)->options.cache_dir);
+  if (answers.enabled()) {
+    if (const auto key = RunAnswerKey(**plan)) {
+      std::optional<Answer> hit;
+      {
+        const StageTimer timer(RunStage::kCacheLoad);
+        hit = answers.Load(*key, where);
+      }
+      if (hit) {
+        std::cerr << hit->diagnostics;
+        const StageTimer timer(RunStage::kOutput);
+        if (!WriteOutput(output, hit->output)) return kExitBadInput;
+        return hit->exit_status;
+      }
+    }
+  }
+  RunResult result = Run(**plan);
+  const std::string diagnostics = DiagnosticsText(result.diagnostics);
+  std::cerr << diagnostics;
+  if (result.baseline_failed) return kExitBadInput;
+  std::optional<StageTimer> output_timer(RunStage::kOutput);
+  const Rendered rendered = render(result, **plan);
+  if (!WriteOutput(output, rendered.text)) return kExitBadInput;
+  output_timer.reset();
+  if (result.answer_key) {
+    const StageTimer timer(RunStage::kCacheStore);
+    answers.Store(*result.answer_key, where,
+                  {rendered.text, diagnostics, rendered.exit_status, result.included});
+  }
+  return rendered.exit_status;
+}
+
 bool CreateFolder(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -214,17 +280,18 @@ bool UseColor(const std::string& mode) {
 }  // namespace
 
 int RunAnalyze(const CommonArgs& args, const std::string& format, const std::string& output) {
-  auto run = PlanAndRun(args, /*lint=*/false);
-  if (!run) return kExitBadInput;
-  const Json& report = run->result.report;
-  const StageTimer timer(RunStage::kOutput);
-  std::string text;
-  if (format == "json")
-    text = Dump(report);
-  else
-    text = report.contains("baseline") ? RenderBaselineTable(report) : RenderMatrix(report);
-  if (!WriteOutput(output, text)) return kExitBadInput;
-  return run->result.bad_input ? kExitBadInput : kExitOk;
+  return RunAnswered(args, /*lint=*/false, "analyze\nformat " + format, output,
+                     [&](RunResult& result, const RunPlan&) -> Rendered {
+                       const Json& report = result.report;
+                       Rendered out;
+                       if (format == "json")
+                         out.text = Dump(report);
+                       else
+                         out.text = report.contains("baseline") ? RenderBaselineTable(report)
+                                                                : RenderMatrix(report);
+                       out.exit_status = result.bad_input ? kExitBadInput : kExitOk;
+                       return out;
+                     });
 }
 
 // One JSON file per GPU model (every variant scored on it, its findings there)
@@ -316,22 +383,28 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
   }
   const std::optional<SarifOptions> sarif = SarifOptionsFor(lint.sarif_root, lint.format);
   if (!sarif) return kExitBadInput;
-  auto run = PlanAndRun(args, /*lint=*/true);
-  if (!run) return kExitBadInput;
-  RunResult& result = run->result;
-  if (findings_baseline) FilterBaselineFindings(&result.report, *findings_baseline);
-  std::optional<StageTimer> output_timer(RunStage::kOutput);
-  std::string text;
-  if (lint.format == "json")
-    text = Dump(result.report);
-  else if (lint.format == "sarif")
-    text = Dump(ToSarif(result.report, *sarif));
-  else
-    text = RenderFindings(result.report, UseColor(lint.color));
-  if (!WriteOutput(lint.output, text)) return kExitBadInput;
-  output_timer.reset();
-  if (result.bad_input) return kExitBadInput;
-  return FindingsExitStatus(result.report, EffectiveFailOn(lint.fail_on, run->plan->fail_on));
+  const bool color = UseColor(lint.color);
+  std::string rendering = "lint\nformat " + lint.format + "\ncolor " + (color ? "1" : "0") +
+                          "\nsarif root " + sarif->source_root + "\nfail-on " + lint.fail_on;
+  if (findings_baseline) rendering += "\nbaseline " + HashHex(findings_baseline->dump());
+  return RunAnswered(args, /*lint=*/true, rendering, lint.output,
+                     [&](RunResult& result, const RunPlan& plan) -> Rendered {
+                       if (findings_baseline)
+                         FilterBaselineFindings(&result.report, *findings_baseline);
+                       Rendered out;
+                       if (lint.format == "json")
+                         out.text = Dump(result.report);
+                       else if (lint.format == "sarif")
+                         out.text = Dump(ToSarif(result.report, *sarif));
+                       else
+                         out.text = RenderFindings(result.report, color);
+                       out.exit_status =
+                           result.bad_input
+                               ? kExitBadInput
+                               : FindingsExitStatus(result.report,
+                                                    EffectiveFailOn(lint.fail_on, plan.fail_on));
+                       return out;
+                     });
 }
 
 void PrintStageTimesIfAsked() {

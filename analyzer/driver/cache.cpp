@@ -38,17 +38,10 @@ std::string ResultCache::PathFor(const std::string& key) const {
 }
 
 std::optional<Json> ResultCache::Load(const std::string& key) const {
-  if (!enabled() || key.size() < 2) return std::nullopt;
-  const std::optional<std::string> entry = ReadFile(PathFor(key));
-  if (!entry || entry->empty()) return std::nullopt;
-  // A header line (the magic and the payload's hash), then the payload.
-  const size_t header_end = std::min(entry->find('\n'), entry->size());
-  const std::string header = entry->substr(0, header_end);
-  if (header.rfind(kMagic, 0) != 0) return std::nullopt;
-  const std::string payload = entry->substr(std::min(header_end + 1, entry->size()));
-  if (header.substr(std::string(kMagic).size()) != HashHex(payload)) return std::nullopt;
+  const std::optional<std::string> payload = LoadBytes(key);
+  if (!payload) return std::nullopt;
   try {
-    return Json::from_msgpack(payload);
+    return Json::from_msgpack(*payload);
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -56,19 +49,37 @@ std::optional<Json> ResultCache::Load(const std::string& key) const {
 
 void ResultCache::Store(const std::string& key, const Json& payload) const {
   if (!enabled() || key.size() < 2) return;
+  std::string bytes;
+  Json::to_msgpack(payload, bytes);
+  StoreBytes(key, bytes);
+}
+
+std::optional<std::string> ResultCache::LoadBytes(const std::string& key) const {
+  if (!enabled() || key.size() < 2) return std::nullopt;
+  std::optional<std::string> entry = ReadFile(PathFor(key));
+  if (!entry || entry->empty()) return std::nullopt;
+  // A header line (the magic and the payload's hash), then the payload.
+  const size_t header_end = std::min(entry->find('\n'), entry->size());
+  const std::string header = entry->substr(0, header_end);
+  if (header.rfind(kMagic, 0) != 0) return std::nullopt;
+  entry->erase(0, std::min(header_end + 1, entry->size()));  // in place: no copy of megabytes
+  if (header.substr(std::string(kMagic).size()) != HashHex(*entry)) return std::nullopt;
+  return entry;
+}
+
+void ResultCache::StoreBytes(const std::string& key, const std::string& payload) const {
+  if (!enabled() || key.size() < 2) return;
   static std::atomic<unsigned> counter{0};
   std::error_code ec;
   const fs::path path = PathFor(key);
   fs::create_directories(path.parent_path(), ec);
   if (ec) return;  // a cache that cannot be written is only slower
-  std::string text;
-  Json::to_msgpack(payload, text);
   std::ostringstream temp_name;
   temp_name << path.string() << ".tmp." << getpid() << "."
             << std::hash<std::thread::id>{}(std::this_thread::get_id()) << "." << counter++;
   {
     std::ofstream out(temp_name.str(), std::ios::binary);
-    out << kMagic << HashHex(text) << "\n" << text;
+    out << kMagic << HashHex(payload) << "\n" << payload;
     if (!out) {
       fs::remove(temp_name.str(), ec);
       return;

@@ -21,6 +21,9 @@ class ResultCache {
 
   std::optional<Json> Load(const std::string& key) const;
   void Store(const std::string& key, const Json& payload) const;
+  // The same for a payload of bytes (kept as they are: no decoding).
+  std::optional<std::string> LoadBytes(const std::string& key) const;
+  void StoreBytes(const std::string& key, const std::string& payload) const;
 
   // $XDG_CACHE_HOME/tierlint, else ~/.cache/tierlint.
   static std::string DefaultDir();

@@ -140,7 +140,73 @@ void WarmUpWorkers(CompilerPool& pool, const std::vector<size_t>& work,
   pool.WarmUp({keys.begin(), keys.end()});
 }
 
+// The inputs of a run as its cache keys see them: each file's config (and
+// that config rendered, once per distinct config) and the files of this shard.
+struct KeyedInputs {
+  std::vector<const LintConfig*> file_configs;
+  std::vector<std::string> config_text;
+  std::vector<size_t> work;
+};
+
+KeyedInputs KeyInputs(const RunOptions& options, const ResolvedInputs& resolved) {
+  KeyedInputs out;
+  const std::vector<std::string>& files = resolved.files;
+  std::vector<std::string> distinct_config_text;
+  for (const LintConfig& config : resolved.configs)
+    distinct_config_text.push_back(ConfigToJson(config).dump());
+  out.file_configs.resize(files.size());
+  out.config_text.resize(files.size());
+  for (size_t i = 0; i < files.size(); ++i) {
+    out.file_configs[i] = &resolved.configs[resolved.config_of_file[i]];
+    out.config_text[i] = distinct_config_text[resolved.config_of_file[i]];
+  }
+  // Shards split the files deterministically by a hash of their path.
+  for (size_t i = 0; i < files.size(); ++i)
+    if (options.shard_count <= 1 || Hash64(files[i]) % options.shard_count == options.shard_index)
+      out.work.push_back(i);
+  return out;
+}
+
+// The cache key of the `index`-th input's result: everything it depends on.
+std::string FileKey(const std::string& fingerprint, const std::string& config_text,
+                    const std::string& file, size_t index, const std::string& bytes) {
+  return HashHex(fingerprint + "\n" + config_text + "\n" + file + "\n" + std::to_string(index) +
+                 "\n" + bytes);
+}
+
+// The key of a whole run's answer, from its inputs' keys in order.
+std::string AnswerKeyOf(const std::string& fingerprint, const std::vector<size_t>& work,
+                        const std::vector<std::string>& file_keys, const RunOptions& options) {
+  std::string text = "answer\n" + fingerprint + "\nshard " + std::to_string(options.shard_index) +
+                     "/" + std::to_string(options.shard_count) + "\n";
+  for (size_t i : work) text += file_keys[i] + "\n";
+  return HashHex(text);
+}
+
 }  // namespace
+
+std::optional<std::string> RunAnswerKey(const RunOptions& options, const ModelSet& models,
+                                        const std::vector<const GpuModel*>& selected) {
+  if (options.cache_dir.empty() || !options.inputs) return std::nullopt;
+  const ResolvedInputs& resolved = *options.inputs;
+  // What the run says of itself (a missing path, a bad config) is not keyed.
+  if (!resolved.diagnostics.empty() || !resolved.config_errors.empty()) return std::nullopt;
+  if (!options.baseline_file.empty()) return std::nullopt;
+  const StageTimer timer(RunStage::kReadInputs);
+  const KeyedInputs keyed = KeyInputs(options, resolved);
+  const std::string fingerprint = RunFingerprint(options, models, selected);
+  std::vector<std::string> file_keys(resolved.files.size());
+  std::atomic<bool> all_read{true};
+  ParallelFor(keyed.work.size(), options.jobs, [&](size_t w) {
+    const size_t i = keyed.work[w];
+    const std::optional<std::string> bytes = ReadFile(resolved.files[i]);
+    if (!bytes) all_read = false;
+    file_keys[i] =
+        FileKey(fingerprint, keyed.config_text[i], resolved.files[i], i, bytes.value_or(""));
+  });
+  if (!all_read) return std::nullopt;
+  return AnswerKeyOf(fingerprint, keyed.work, file_keys, options);
+}
 
 RunResult Run(const RunOptions& options, const ModelSet& models,
               const std::vector<const GpuModel*>& selected) {
@@ -175,26 +241,14 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
       baseline_scores.push_back(ScoreOnModel(*baseline.analysis, *m, models.budget(m->tier)));
   }
 
-  // Each distinct config rendered once; per file, for its cache key.
-  std::vector<std::string> distinct_config_text;
-  for (const LintConfig& config : resolved.configs)
-    distinct_config_text.push_back(ConfigToJson(config).dump());
-  std::vector<const LintConfig*> file_configs(files.size());
-  std::vector<std::string> config_text(files.size());
-  for (size_t i = 0; i < files.size(); ++i) {
-    file_configs[i] = &resolved.configs[resolved.config_of_file[i]];
-    config_text[i] = distinct_config_text[resolved.config_of_file[i]];
-  }
+  const KeyedInputs keyed = KeyInputs(options, resolved);
+  const std::vector<const LintConfig*>& file_configs = keyed.file_configs;
+  const std::vector<std::string>& config_text = keyed.config_text;
+  const std::vector<size_t>& work = keyed.work;
   for (const auto& [path, error] : resolved.config_errors) {
     result.diagnostics.push_back(DiagnosticFromError(path, error));
     result.bad_input = true;
   }
-
-  // Shards split the files deterministically by a hash of their path.
-  std::vector<size_t> work;
-  for (size_t i = 0; i < files.size(); ++i)
-    if (options.shard_count <= 1 || Hash64(files[i]) % options.shard_count == options.shard_index)
-      work.push_back(i);
 
   const std::string fingerprint = RunFingerprint(options, models, selected);
   ResultCache cache(options.cache_dir);
@@ -209,6 +263,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   std::vector<size_t> misses;
   std::mutex misses_mutex;
   std::atomic<size_t> done{0};
+  std::atomic<bool> any_faulted{false};
   const auto finished = [&](size_t i) {
     const size_t count = ++done;
     if (options.progress) options.progress(count, work.size(), files[i]);
@@ -218,8 +273,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
     std::optional<StageTimer> reading(RunStage::kReadInputs);
     const std::optional<std::string> bytes = ReadFile(files[i]);
     readable[i] = bytes.has_value() ? 1 : 0;
-    keys[i] = HashHex(fingerprint + "\n" + config_text[i] + "\n" + files[i] + "\n" +
-                      std::to_string(i) + "\n" + bytes.value_or(""));
+    keys[i] = FileKey(fingerprint, config_text[i], files[i], i, bytes.value_or(""));
     reading.reset();
     if (readable[i] && cache.enabled()) {
       const StageTimer timer(RunStage::kCacheLoad);
@@ -261,6 +315,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
         std::any_of(results[i].entries.begin(), results[i].entries.end(), [](const Json& e) {
           return e.value("status", "") == "crashed" || e.value("status", "") == "timeout";
         });
+    if (faulted) any_faulted = true;
     if (readable[i] && cache.enabled() && !faulted) {
       const StageTimer timer(RunStage::kCacheStore);
       cache.Store(keys[i], FileResultToJson(results[i]));
@@ -297,9 +352,16 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   Json inputs = Json::array();
   FindingSet findings;
   std::vector<Suppression> suppressions;
+  // The run's answer may be cached whole when every input's result could be.
+  const bool all_read =
+      std::all_of(work.begin(), work.end(), [&](size_t i) { return readable[i]; });
+  if (cache.enabled() && all_read && !any_faulted && resolved.diagnostics.empty() &&
+      resolved.config_errors.empty() && options.baseline_file.empty())
+    result.answer_key = AnswerKeyOf(fingerprint, work, keys, options);
   for (size_t i : work) {
     FileResult& r = results[i];
     result.bad_input |= r.bad_input;
+    for (const auto& included : r.included) result.included.push_back(included);
     for (Json& e : r.entries) inputs.push_back(std::move(e));
     for (const auto& [f, file, variant] : r.findings) findings.Add(f, file, variant);
     for (Suppression& s : r.suppressions) suppressions.push_back(std::move(s));

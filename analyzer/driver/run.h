@@ -70,9 +70,21 @@ struct RunResult {  // NOLINT(bugprone-exception-escape)
   // variants that gave it), in input order, as ReportDiagnostics(report) gives
   // them; when the baseline failed, the run's own only.
   std::vector<Diagnostic> diagnostics;
+  // The key under which the output rendered from this run may be cached
+  // (driver/answer_cache.h): set when a cache is in use and every input's
+  // result is cacheable (read, no crash or time-out, no run diagnostics).
+  std::optional<std::string> answer_key;
+  std::vector<std::pair<std::string, std::string>> included;  // path, content hash
 };
 
 RunResult Run(const RunOptions& options, const ModelSet& models,
               const std::vector<const GpuModel*>& selected);
+
+// The answer key Run() would give now, from reading and hashing the inputs
+// alone (options.inputs resolved, as driver/run_plan.h does); nullopt when it
+// would give none. Equal keys mean equal reports: same build, models,
+// options, configs and input bytes (included files are checked apart).
+std::optional<std::string> RunAnswerKey(const RunOptions& options, const ModelSet& models,
+                                        const std::vector<const GpuModel*>& selected);
 
 }  // namespace tierlint

@@ -52,5 +52,8 @@ Result<std::unique_ptr<RunPlan>> PlanRun(const RunRequest& request);
 
 // RunPlan's run.
 inline RunResult Run(const RunPlan& plan) { return Run(plan.options, plan.models, plan.selected); }
+inline std::optional<std::string> RunAnswerKey(const RunPlan& plan) {
+  return RunAnswerKey(plan.options, plan.models, plan.selected);
+}
 
 }  // namespace tierlint

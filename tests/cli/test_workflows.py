@@ -90,6 +90,35 @@ check(after == outs[0], "the cache they wrote together is sound")
 check(not any(f.endswith(".tmp") or ".tmp." in f for _, _, fs in os.walk(cache2) for f in fs),
       "no temporary files are left in the cache")
 
+# A re-run of unchanged inputs is answered whole from the cache: the same
+# stdout, stderr and exit status, per format; an edit is a miss.
+ans_dir = os.path.join(tmp, "answer")
+broken = write(os.path.join(ans_dir, "broken.frag"), "#version 310 es\nvoid main() { undefined_call(); }\n")
+slow = write(os.path.join(ans_dir, "slow.frag"), """#version 310 es
+precision highp float;
+layout(location=0) in vec4 v;
+layout(location=0) out vec4 o;
+void main() { o = vec4(pow(v.x, 2.2), pow(v.y, 2.2), pow(v.z, 2.2), 1.0) / max(v.w, 1e-9); }
+""")
+cache_a = os.path.join(tmp, "cache-answer")
+for fmt in ("text", "json", "sarif"):
+    cold = run("lint", ans_dir, "--format", fmt, "--cache-dir", cache_a)
+    warm = run("lint", ans_dir, "--format", fmt, "--cache-dir", cache_a)
+    check(cold == warm, f"lint --format {fmt}: a cached re-run gives the same status, stdout and stderr")
+    check(cold[0] == 2 and "broken.frag" in cold[2], f"the compile error stays exit 2 and on stderr: {cold[2]!r}")
+never = run("lint", ans_dir, "--format", "text", "--fail-on", "never", "--cache-dir", cache_a)
+check(never[0] == 2 and never[1] == run("lint", ans_dir, "--format", "text", "--cache-dir", cache_a)[1],
+      "--fail-on is part of the answer's key, not of the output")
+os.remove(broken)
+clean_cold = run("lint", ans_dir, "--format", "json", "--cache-dir", cache_a)
+check(clean_cold[0] == 1 and "broken.frag" not in clean_cold[1] + clean_cold[2],
+      f"a removed input is a new answer (findings: exit 1): {clean_cold[0]}")
+with open(slow) as f:
+    write(slow, f.read().replace("1.0) /", "exp2(v.w)) /"))
+edited = run("lint", ans_dir, "--format", "json", "--cache-dir", cache_a)
+check(edited[1] != clean_cold[1], "an edited input is a new answer")
+check(edited == run("lint", ans_dir, "--format", "json", "--no-cache"), "and it is what an uncached run says")
+
 # An include change invalidates a cached entry.
 inc_dir = os.path.join(tmp, "inc")
 write(os.path.join(inc_dir, "lib.glsl"), "float k() { return 1.0; }\n")

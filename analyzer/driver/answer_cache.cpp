@@ -1,0 +1,59 @@
+#include "driver/answer_cache.h"
+
+#include "core/file_io.h"
+#include "core/hash.h"
+
+namespace tierlint {
+namespace {
+
+std::string EntryKey(const std::string& answer_key, const std::string& rendering) {
+  return HashHex("rendered answer\n" + answer_key + "\n" + rendering);
+}
+
+}  // namespace
+
+// An entry: the length of the metadata, a newline, the metadata (MessagePack:
+// diagnostics, exit status, included files), then the output's bytes as they
+// are, so that a report of megabytes is read, not decoded.
+std::optional<Answer> AnswerCache::Load(const std::string& answer_key,
+                                        const std::string& rendering) const {
+  std::optional<std::string> entry = cache_.LoadBytes(EntryKey(answer_key, rendering));
+  if (!entry) return std::nullopt;
+  try {
+    const size_t newline = entry->find('\n');
+    if (newline == std::string::npos || newline > 20) return std::nullopt;
+    const size_t meta_size = std::stoull(entry->substr(0, newline));
+    if (meta_size > entry->size() - newline - 1) return std::nullopt;
+    const Json meta = Json::from_msgpack(entry->substr(newline + 1, meta_size));
+    Answer answer;
+    answer.diagnostics = meta.at("diagnostics").get<std::string>();
+    answer.exit_status = meta.at("exit_status").get<int>();
+    for (const Json& include : meta.at("included")) {
+      const std::string path = include.at(0).get<std::string>();
+      const std::string hash = include.at(1).get<std::string>();
+      const std::optional<std::string> now = ReadFile(path);
+      if (!now || HashHex(*now) != hash) return std::nullopt;
+      answer.included.emplace_back(path, hash);
+    }
+    entry->erase(0, newline + 1 + meta_size);
+    answer.output = std::move(*entry);
+    return answer;
+  } catch (const std::exception&) {
+    return std::nullopt;  // a malformed entry is recomputed
+  }
+}
+
+void AnswerCache::Store(const std::string& answer_key, const std::string& rendering,
+                        const Answer& answer) const {
+  Json included = Json::array();
+  for (const auto& [path, hash] : answer.included) included.push_back({path, hash});
+  const Json meta = {{"diagnostics", answer.diagnostics},
+                     {"exit_status", answer.exit_status},
+                     {"included", included}};
+  std::string bytes;
+  Json::to_msgpack(meta, bytes);
+  cache_.StoreBytes(EntryKey(answer_key, rendering),
+                    std::to_string(bytes.size()) + "\n" + bytes + answer.output);
+}
+
+}  // namespace tierlint
