@@ -27,10 +27,12 @@ PipeCycles StaticPipeCycles(ShaderAnalysis& analysis, const StageModel& stage) {
 
 double PredictCycles(ShaderAnalysis& analysis, const StageModel& stage, CyclesMeasure measure,
                      CycleUnits units) {
+  // A per-thread count (shader-db) is compared with the model's instructions
+  // directly, in the unit the model's translation gives them; a per-core one
+  // (malioc) with its cycles.
+  if (units == CycleUnits::kPerThread) return StaticInstructions(analysis, stage);
   const PipeCycles c = StaticPipeCycles(analysis, stage);
-  const double cycles = measure == CyclesMeasure::kEstimate ? c.estimated() : c.alu;
-  const double lanes = stage.alu.lanes_per_core.value > 0 ? stage.alu.lanes_per_core.value : 1.0;
-  return units == CycleUnits::kPerThread ? cycles * lanes : cycles;
+  return measure == CyclesMeasure::kEstimate ? c.estimated() : c.alu;
 }
 
 PathCounts StaticCounts(ShaderAnalysis& analysis) {

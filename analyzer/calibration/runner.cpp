@@ -121,12 +121,8 @@ ModelNumbers Measure(ShaderAnalysis& analysis, const GpuModel& model, const Tier
   n.occupancy =
       score.max_threads ? static_cast<double>(score.occupancy_threads) / score.max_threads : kNaN;
   const PathCounts counts = StaticCounts(analysis);
-  // The complex ops the model issues: without the dead components' where the
-  // compiler drops them (as ComplexCycles counts them).
-  const AluWork sum = counts.alu.Sum();
-  n.complex = sum.complex_total();
-  if (stage.alu.removes_dead_lanes)
-    for (double dead : sum.dead_complex) n.complex -= dead;
+  // The complex ops the model issues (gpus[].instructions.complex).
+  n.complex = ComplexOps(counts.alu, stage);
   n.texture = profile.family == "malioc" ? n.tex : counts.tex_total;
   return n;
 }

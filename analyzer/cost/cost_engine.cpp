@@ -3,74 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cost/instructions.h"
+
 namespace tierlint {
 namespace {
-
-// Issue rate of simple work at one precision. FP16-only pipes run everything
-// at their one (FP16) rate; FP16* and FP32-FP16 pipes run relaxed values at the
-// FP16 rate; FP32-only and FP20 pipes ignore precision.
-double SimpleRate(Precision precision, const StageModel& stage) {
-  const double fp32 = stage.alu.simple_per_cycle.value;
-  const double fp16 = stage.alu.fp16_simple_per_cycle.value;
-  switch (stage.precision.mode) {
-    case PrecisionMode::kFp16Only:
-      return precision == Precision::kInt ? fp32 : fp16;
-    case PrecisionMode::kFp16Star:
-    case PrecisionMode::kFp32Fp16:
-      return precision == Precision::kFp16 ? fp16 : fp32;
-    case PrecisionMode::kFp32:
-    case PrecisionMode::kFp20:
-      return fp32;
-  }
-  return fp32;
-}
 
 double Positive(double v) { return v > 0 ? v : 1.0; }
 
 }  // namespace
 
-double PipeCycles::bound_cycles() const { return std::max({alu, tex, varying}); }
-
-double PipeCycles::estimated() const {
-  const double slowest = bound_cycles();
-  return slowest + (1.0 - overlap) * (alu + tex + varying - slowest);
-}
-
-const char* PipeCycles::bound() const {
-  if (tex > alu && tex >= varying) return "tex";
-  if (varying > alu && varying > tex) return "varying";
-  return "alu";
-}
-
 double SimpleCycles(const AluByPrecision& alu, const StageModel& stage) {
-  const double lanes = Positive(stage.alu.lanes_per_core.value);
-  double cycles = 0;
-  for (size_t p = 0; p < kPrecisionCount; ++p) {
-    const AluWork& work = alu.by_precision[p];
-    // Vector pipes issue vector instructions; scalar pipes issue components,
-    // without the dead ones where the compiler drops them.
-    const bool drop = stage.alu.removes_dead_lanes && !stage.alu.is_vector();
-    double issued =
-        stage.alu.is_vector() ? work.vector : work.simple - (drop ? work.dead_simple : 0);
-    if (!stage.alu.fused_mad)
-      issued += stage.alu.is_vector() ? work.fused_vector
-                                      : work.fused_simple - (drop ? work.dead_fused_simple : 0);
-    cycles += issued / Positive(SimpleRate(static_cast<Precision>(p), stage));
-  }
-  return cycles / lanes;
+  return SimpleInstructions(alu, stage) / ThreadsPerClock(stage);
 }
 
 double ComplexCycles(const AluByPrecision& alu, const StageModel& stage) {
-  const double lanes = Positive(stage.alu.lanes_per_core.value);
-  const AluWork sum = alu.Sum();
-  double cycles = 0;
-  // Complex ops are scalar on every pipe: a dead component's is never issued
-  // where the compiler drops dead components.
-  const bool drop = stage.alu.removes_dead_lanes;
-  for (size_t k = 0; k < kComplexOpCount; ++k)
-    cycles +=
-        (sum.complex[k] - (drop ? sum.dead_complex[k] : 0)) * stage.alu.complex_cycles[k].value;
-  return cycles / Positive(stage.alu.complex_per_cycle.value) / lanes;
+  return ComplexInstructions(alu, stage) / ThreadsPerClock(stage);
 }
 
 double FetchCycles(const TextureFetch& fetch, const StageModel& stage) {
@@ -85,26 +32,33 @@ double FetchCycles(const TextureFetch& fetch, const StageModel& stage) {
   return weight / Positive(t.bilinear_per_cycle.value);
 }
 
-double IssueSlotCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
-  const BlockWork& work = analysis.op_counts().blocks()[block];
-  // The first block of a SPIR-V function is its entry: every run passes it
-  // once, so the per-shader slots are charged there (and so to every path).
-  const double fixed = block == 0 ? stage.alu.per_shader_slots.value : 0;
-  const double slots =
-      fixed + static_cast<double>(work.fetches.size()) * stage.texture.alu_slots_per_fetch.value;
-  return slots / Positive(stage.alu.lanes_per_core.value);
-}
-
 PipeCycles BlockCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
   const BlockWork& work = analysis.op_counts().blocks()[block];
+  // The arithmetic pipe's cycles are the thread's instructions over the threads
+  // the core issues per clock; the texture and varying units have throughputs
+  // of their own.
+  const AluIssue issue = BlockAluIssue(analysis, block, stage);
+  const double threads = ThreadsPerClock(stage);
   PipeCycles c;
-  c.alu_simple = SimpleCycles(work.alu, stage) + IssueSlotCycles(analysis, block, stage);
-  c.alu_complex = ComplexCycles(work.alu, stage);
-  c.alu = stage.alu.complex_issue == ComplexIssue::kShared ? c.alu_simple + c.alu_complex
-                                                           : std::max(c.alu_simple, c.alu_complex);
+  c.alu_simple = issue.simple / threads;
+  c.alu_complex = issue.complex / threads;
+  c.alu = issue.alu / threads;
   for (uint32_t f : work.fetches) c.tex += FetchCycles(analysis.op_counts().fetches()[f], stage);
   c.varying = work.varying_components / Positive(stage.varyings.components_per_cycle.value);
   return c;
+}
+
+double StaticInstructions(ShaderAnalysis& analysis, const StageModel& stage) {
+  const double threads = ThreadsPerClock(stage);
+  PipeCycles per_thread;
+  per_thread.overlap = stage.pipe_overlap.value;
+  for (uint32_t b = 0; b < analysis.control_flow().block_count(); ++b) {
+    const PipeCycles c = BlockCycles(analysis, b, stage);
+    per_thread.alu += BlockAluIssue(analysis, b, stage).alu;
+    per_thread.tex += c.tex * threads;
+    per_thread.varying += c.varying * threads;
+  }
+  return PathInstructions(per_thread, stage);
 }
 
 GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const TierBudget& budget) {
@@ -115,8 +69,9 @@ GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const Tie
   const ControlFlow& cfg = analysis.control_flow();
   const size_t n = cfg.block_count();
   std::vector<PipeCycles> blocks(n);
-  std::vector<double> weights(n);
+  std::vector<double> weights(n), alu_issue(n);
   for (uint32_t b = 0; b < n; ++b) {
+    alu_issue[b] = BlockAluIssue(analysis, b, stage).alu;
     blocks[b] = BlockCycles(analysis, b, stage);
     weights[b] = blocks[b].alu + blocks[b].tex + blocks[b].varying;
   }
@@ -133,9 +88,30 @@ GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const Tie
     }
     return out;
   };
-  score.longest = sum(cfg.Longest(weights).multiplicity);
-  score.shortest = sum(cfg.Shortest(weights).multiplicity);
-  score.total = sum(std::vector<double>(n, 1.0));
+  const std::vector<double> all_code(n, 1.0);
+  const std::vector<double> longest = cfg.Longest(weights).multiplicity;
+  const std::vector<double> shortest = cfg.Shortest(weights).multiplicity;
+  score.longest = sum(longest);
+  score.shortest = sum(shortest);
+  score.total = sum(all_code);
+  // The same paths in the compiler's unit: the per-core cycles times the
+  // threads a core issues per clock, translated by the family's packing.
+  const double threads = ThreadsPerClock(stage);
+  auto instructions = [&](const std::vector<double>& multiplicity, const PipeCycles& cycles) {
+    PipeCycles per_thread = cycles;
+    per_thread.alu = 0;
+    for (uint32_t b = 0; b < n; ++b) per_thread.alu += alu_issue[b] * multiplicity[b];
+    per_thread.tex *= threads;
+    per_thread.varying *= threads;
+    return PathInstructions(per_thread, stage);
+  };
+  score.instructions.longest = instructions(longest, score.longest);
+  score.instructions.shortest = instructions(shortest, score.shortest);
+  score.instructions.total = instructions(all_code, score.total);
+  const PathCounts all = analysis.op_counts().Sum(all_code);
+  score.instructions.complex = ComplexOps(all.alu, stage);
+  score.instructions.fetches = all.tex_total;
+  score.lines = LineCostsOnModel(analysis, stage, score.total, score.instructions.total);
   score.longest_exact = cfg.unknown_trip_loops() == 0;
 
   // ALU:TEX in the seed's terms: simple ALU ops per bilinear fetch, against the

@@ -1,7 +1,8 @@
-// The cost engine: an architecture-neutral profile and a GPU model in, cycles
-// per pipe, the bound pipe, ALU:TEX balance, registers, occupancy and the tier
-// budget out. One documented formula per quantity (docs/cost-model.md); every
-// constant comes from the model data.
+// The cost engine: an architecture-neutral profile and a GPU model in, the
+// machine instructions one thread issues (cost/instructions.h), cycles per pipe
+// per core derived from them, the bound pipe, ALU:TEX balance, registers,
+// occupancy, per-line costs and the tier budget out. One documented formula per quantity
+// (docs/cost-model.md); every constant comes from the model data.
 #pragma once
 
 #include <optional>
@@ -9,23 +10,12 @@
 #include <vector>
 
 #include "analyses/shader_analysis.h"
+#include "cost/instructions.h"
+#include "cost/line_costs.h"
+#include "cost/pipe_cycles.h"
 #include "models/gpu_model.h"
 
 namespace tierlint {
-
-struct PipeCycles {
-  double alu = 0;  // arithmetic: simple + complex (shared issue) or max (parallel slot)
-  double alu_simple = 0;
-  double alu_complex = 0;
-  double tex = 0;               // texture unit
-  double varying = 0;           // interpolation / load-store
-  double overlap = 1;           // the model's pipe_overlap
-  double bound_cycles() const;  // the slowest pipe
-  // The estimate: the slowest pipe plus the part of the others that does not
-  // overlap with it: max + (1 - overlap) * (alu + tex + varying - max).
-  double estimated() const;
-  const char* bound() const;  // "alu", "tex" or "varying"
-};
 
 struct BudgetCheck {
   bool applies = false;  // fragment stage only
@@ -38,10 +28,21 @@ struct BudgetCheck {
   std::string coverage_source;  // where it was declared; "" = assumed (the whole screen)
 };
 
+// What one thread issues, in the unit of the model's compiler
+// (StageModel::instructions.unit): lima words, Midgard bundles, ir3 slots.
+struct InstructionCounts {
+  double longest = 0, shortest = 0;  // along the model's longest and shortest paths
+  double total = 0;                  // all emitted code once (a rolled loop's body once)
+  double complex = 0;                // SFU (transcendental) ops in all emitted code
+  double fetches = 0;                // texture instructions in all emitted code
+};
+
 struct GpuScore {
   const GpuModel* model = nullptr;
   Stage stage = Stage::kFragment;
-  PipeCycles longest, shortest, total;
+  PipeCycles longest, shortest, total;  // cycles per fragment (vertex) per core
+  InstructionCounts instructions;       // per thread
+  ModelLineCosts lines;                 // per source line, adding up to `total`
   bool longest_exact = true;
   double alu_tex_ratio = 0;  // simple scalar ALU ops per bilinear-equivalent fetch (longest path)
   double balance_point = 0;  // the model's (simple ops per clock) / (bilinear fetches per clock)
@@ -60,14 +61,16 @@ struct GpuScore {
 
 // Cycles of one block on one model (for paths and per-line heat maps).
 PipeCycles BlockCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage);
-// Cycles of an ALU work item and of one fetch on one model.
+// Cycles per core of an ALU work item and of one fetch on one model (the
+// item's instructions over ThreadsPerClock).
 double SimpleCycles(const AluByPrecision& alu, const StageModel& stage);
 double ComplexCycles(const AluByPrecision& alu, const StageModel& stage);
 double FetchCycles(const TextureFetch& fetch, const StageModel& stage);
-// ALU-pipe cycles per core of the issue slots a block takes beside its ALU
-// work: the model's per-shader slots (entry block) and each fetch's slots in
-// the ALU stream; part of BlockCycles' alu_simple.
-double IssueSlotCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage);
+
+// The instructions one thread issues for all the emitted code, every block
+// once (= ScoreOnModel's instructions.total, without the rest of the score):
+// what a compiler's static count is compared with.
+double StaticInstructions(ShaderAnalysis& analysis, const StageModel& stage);
 
 GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const TierBudget& budget);
 

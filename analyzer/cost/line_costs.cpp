@@ -1,45 +1,56 @@
 #include "cost/line_costs.h"
 
 #include <algorithm>
+#include <map>
+
+#include "cost/cost_engine.h"
+#include "cost/instructions.h"
+#include "ir/source_lines.h"
 
 namespace tierlint {
 
-LineCycles DistributeCyclesOverLines(const std::vector<LineWork>& lines, const PipeTotals& total,
-                                     bool vector_alu) {
-  const size_t n = lines.size();
-  std::vector<double> simple_w(n), complex_w(n), tex_w(n);
-  double simple_sum = 0, complex_sum = 0, tex_sum = 0;
-  for (size_t i = 0; i < n; ++i) {
-    simple_w[i] = vector_alu ? lines[i].vector_instructions : lines[i].simple;
-    complex_w[i] = lines[i].complex;
-    tex_w[i] = lines[i].tex;
-    simple_sum += simple_w[i];
-    complex_sum += complex_w[i];
-    tex_sum += tex_w[i];
-  }
-  if (simple_sum <= 0) {  // no line has the preferred count: fall back to the other
-    simple_sum = 0;
-    for (size_t i = 0; i < n; ++i) {
-      simple_w[i] = vector_alu ? lines[i].simple : lines[i].vector_instructions;
-      simple_sum += simple_w[i];
-    }
+ModelLineCosts LineCostsOnModel(ShaderAnalysis& analysis, const StageModel& stage,
+                                const PipeCycles& total, double total_instructions) {
+  const OpCounts& counts = analysis.op_counts();
+  const double threads = ThreadsPerClock(stage);
+  // The fetches of each line: their cycles and their slots in the ALU stream.
+  std::map<LineKey, double> fetch_cycles, fetch_slots;
+  for (const TextureFetch& fetch : counts.fetches()) {
+    if (!ir::HasLine(fetch.line)) continue;
+    auto name = analysis.module().strings.find(fetch.line.file);
+    const LineKey key{name == analysis.module().strings.end() ? "" : name->second, fetch.line.line};
+    fetch_cycles[key] += FetchCycles(fetch, stage);
+    fetch_slots[key] += stage.texture.alu_slots_per_fetch.value;
   }
   const double issued = total.alu_simple + total.alu_complex;
   const double alu_scale = issued > 0 ? total.alu / issued : 0;
-  LineCycles out;
-  out.alu.assign(n, 0);
-  out.tex.assign(n, 0);
-  double simple_taken = 0, complex_taken = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const double s = simple_sum > 0 ? total.alu_simple * simple_w[i] / simple_sum : 0;
-    const double c = complex_sum > 0 ? total.alu_complex * complex_w[i] / complex_sum : 0;
-    simple_taken += s;
-    complex_taken += c;
-    out.alu[i] = (s + c) * alu_scale;
-    out.tex[i] = tex_sum > 0 ? total.tex * tex_w[i] / tex_sum : 0;
+  const double all_pipes = total.alu + total.tex + total.varying;
+  const bool words = stage.instructions.translation == InstructionTranslation::kWords;
+  ModelLineCosts out;
+  double instructions_taken = 0, alu_taken = 0, tex_taken = 0;
+  for (const auto& [key, line] : counts.lines()) {
+    ModelLineCost cost;
+    cost.file = key.file;
+    cost.line = key.line;
+    auto slots = fetch_slots.find(key);
+    const double issue = SimpleInstructions(line.alu, stage) +
+                         ComplexInstructions(line.alu, stage) +
+                         (slots == fetch_slots.end() ? 0 : slots->second);
+    cost.alu = issue / threads * alu_scale;
+    auto tex = fetch_cycles.find(key);
+    cost.tex = tex == fetch_cycles.end() ? 0 : tex->second;
+    cost.instructions =
+        words ? (all_pipes > 0 ? (cost.alu + cost.tex) * total_instructions / all_pipes : 0)
+              : cost.alu * threads;
+    if (cost.instructions <= 0 && cost.alu <= 0 && cost.tex <= 0) continue;
+    instructions_taken += cost.instructions;
+    alu_taken += cost.alu;
+    tex_taken += cost.tex;
+    out.lines.push_back(cost);
   }
-  out.unattributed_alu = std::max(0.0, (issued - simple_taken - complex_taken) * alu_scale);
-  out.unattributed_tex = tex_sum > 0 ? 0 : total.tex;
+  out.unattributed_instructions = std::max(0.0, total_instructions - instructions_taken);
+  out.unattributed_alu = std::max(0.0, total.alu - alu_taken);
+  out.unattributed_tex = std::max(0.0, total.tex - tex_taken);
   return out;
 }
 

@@ -22,20 +22,10 @@ LineWork WorkOf(const Json& line) {
   return work;
 }
 
-PipeTotals TotalsOf(const Json& gpu) {
-  PipeTotals totals;
-  const Json& total = gpu.at("cycles").at("total");
-  totals.alu = total.value("alu", 0.0);
-  totals.alu_simple = total.value("alu_simple", 0.0);
-  totals.alu_complex = total.value("alu_complex", 0.0);
-  totals.tex = total.value("tex", 0.0);
-  return totals;
-}
-
-bool IsVectorAlu(const std::string& alu) { return alu == "vec4" || alu == "wide_vector"; }
-
-// Fills analysis->models and ->lines from the first analyzed variant.
-void ShareCyclesOverLines(DocumentAnalysis* analysis) {
+// Fills analysis->models and ->lines from the first analyzed variant: what
+// each line issues from profile.lines, its cycles on each model from that
+// model's gpus[].lines (rows of another file than the document are skipped).
+void ReadLineCosts(DocumentAnalysis* analysis) {
   const Json& inputs = analysis->report.at("inputs");
   analysis->variant_count = inputs.size();
   for (size_t i = 0; i < inputs.size(); ++i) {
@@ -47,36 +37,33 @@ void ShareCyclesOverLines(DocumentAnalysis* analysis) {
   if (analysis->variant_input < 0) return;
   const Json& input = inputs[analysis->variant_input];
   analysis->variant_name = input.at("variant").value("name", "");
-  std::map<std::string, bool> vector_alu;
-  for (const Json& m : analysis->report.at("models"))
-    vector_alu[m.value("id", "")] = IsVectorAlu(m.value("alu", ""));
-  // Every line counts in the sharing (an include's lines take their part of
-  // the totals); only the document's own are kept.
-  const Json& profile_lines = input.at("profile").at("lines");
-  std::vector<LineWork> work;
-  std::vector<int> document_line;  // -1: a line of another file
-  for (const Json& line : profile_lines) {
-    work.push_back(WorkOf(line));
-    const std::string file = line.value("file", "");
-    document_line.push_back(file.empty() || file == analysis->path ? line.value("line", 0) : -1);
+  const auto own_line = [&](const std::string& file, int line) {
+    return (file.empty() || file == analysis->path) ? line : -1;
+  };
+  for (const Json& line : input.at("profile").at("lines")) {
+    const int n = own_line(line.value("file", ""), line.value("line", 0));
+    if (n > 0) analysis->lines[n].work = WorkOf(line);
   }
-  for (size_t k = 0; k < document_line.size(); ++k)
-    if (document_line[k] > 0) analysis->lines[document_line[k]].work = work[k];
   for (const Json& gpu : input.at("gpus")) {
     ChosenModel model;
     model.id = gpu.value("id", "");
     model.tier = gpu.value("tier", "");
     model.score = gpu;
-    const LineCycles cycles = DistributeCyclesOverLines(work, TotalsOf(gpu), vector_alu[model.id]);
     for (auto& [line, cost] : analysis->lines) {
       cost.alu.push_back(0);
       cost.tex.push_back(0);
     }
-    for (size_t k = 0; k < document_line.size(); ++k) {
-      if (document_line[k] <= 0) continue;
-      LineCost& cost = analysis->lines[document_line[k]];
-      cost.alu.back() += cycles.alu[k];
-      cost.tex.back() += cycles.tex[k];
+    const Json& rows = gpu.contains("lines") ? gpu["lines"].value("rows", Json::array()) : Json();
+    for (const Json& row : rows) {
+      // [line, instructions, alu, tex(, file)]
+      if (!row.is_array() || row.size() < 4) continue;
+      const std::string file =
+          row.size() > 4 && row[4].is_string() ? row[4].get<std::string>() : "";
+      const int n = own_line(file, row[0].get<int>());
+      auto it = analysis->lines.find(n);
+      if (n <= 0 || it == analysis->lines.end()) continue;
+      it->second.alu.back() += row[2].get<double>();
+      it->second.tex.back() += row[3].get<double>();
     }
     analysis->models.push_back(std::move(model));
   }
@@ -192,7 +179,7 @@ DocumentAnalysis DocumentAnalyzer::Analyze(const std::string& path, const std::s
   }
   RunResult result = Run(options, models_, selected);
   analysis.report = std::move(result.report);
-  ShareCyclesOverLines(&analysis);
+  ReadLineCosts(&analysis);
   return analysis;
 }
 

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "core/json.h"
-#include "cost/line_costs.h"
 #include "frontend/isolated_compiler.h"
 #include "models/gpu_model.h"
 
@@ -44,8 +43,16 @@ struct ChosenModel {  // NOLINT(bugprone-exception-escape)
   Json score;  // the variant's gpus[] entry in the report (cycles, registers, budget)
 };
 
-// A document line's cycles on each chosen GPU (in `models` order), and what
-// the line issues.
+// What one source line issues, as the report's profile.lines counts it.
+struct LineWork {
+  double simple = 0;               // scalar simple ALU ops
+  double complex = 0;              // complex ALU ops (transcendentals, ...)
+  double vector_instructions = 0;  // vector ALU instructions
+  double tex = 0;                  // texture fetches
+};
+
+// A document line's cycles on each chosen GPU (in `models` order, from the
+// report's gpus[].lines), and what the line issues.
 struct LineCost {
   LineWork work;
   std::vector<double> alu, tex;

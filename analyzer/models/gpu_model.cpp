@@ -146,6 +146,30 @@ Sourced ReadOptionalSlots(const json& parent, const char* key) {
   return none;
 }
 
+// The stage's instruction unit; a model file without one (written before the
+// field existed) gets the arithmetic pipe's issue slots, marked estimated.
+StageModel::Instructions ReadInstructions(const json& j, const StageModel& stage) {
+  StageModel::Instructions out;
+  if (!j.contains("instructions")) {
+    out.unit = stage.alu.is_vector() ? "vec4 ALU instructions per thread (estimated unit)"
+                                     : "scalar ALU issue slots per thread (estimated unit)";
+    out.registers_unit = stage.registers.vec4_granularity ? "vec4 registers (estimated)"
+                                                          : "32-bit scalar registers (estimated)";
+    out.source = "not in the model file: the arithmetic pipe's issue slots";
+    out.confidence = "estimated";
+    return out;
+  }
+  const json& i = j.at("instructions");
+  out.translation = i.at("translation") == "words" ? InstructionTranslation::kWords
+                                                   : InstructionTranslation::kIssueSlots;
+  out.unit = i.at("unit").get<std::string>();
+  out.registers_unit = i.at("registers_unit").get<std::string>();
+  out.source = i.value("source", "");
+  out.confidence = i.value("confidence", "");
+  out.note = i.value("note", "");
+  return out;
+}
+
 StageModel ReadStage(const json& j) {
   StageModel stage;
   const json& alu = j.at("alu");
@@ -208,6 +232,7 @@ StageModel ReadStage(const json& j) {
     stage.registers.occupancy_steps.push_back(
         {step.at("max_registers").get<int>(), step.at("threads").get<int>()});
   stage.registers.spill = registers.value("spill", "memory");
+  stage.instructions = ReadInstructions(j, stage);
   return stage;
 }
 
@@ -254,6 +279,10 @@ Result<std::array<TierBudget, 3>> ParseTiers(const std::string& text, const std:
 }
 
 }  // namespace
+
+const char* InstructionTranslationName(InstructionTranslation translation) {
+  return translation == InstructionTranslation::kWords ? "words" : "issue_slots";
+}
 
 const char* AluOrganisationName(AluOrganisation organisation) {
   switch (organisation) {

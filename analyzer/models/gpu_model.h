@@ -27,10 +27,17 @@ enum class ComplexIssue { kShared, kParallel };
 enum class PrecisionMode { kFp32, kFp16Only, kFp16Star, kFp32Fp16, kFp20 };
 enum class CubeLodSupport { kCore, kExtension, kUnavailable };
 enum class Tier { kLow, kMid, kHigh };
+// How a stage's architecture-neutral profile becomes the machine instructions
+// one thread issues, as the family's compiler counts them (cost/instructions.h).
+enum class InstructionTranslation {
+  kIssueSlots,  // the arithmetic pipe's issue slots (Midgard bundles, ir3 slots, estimated units)
+  kWords,       // one word holds the varying, texture and ALU stages together (lima PP / GP)
+};
 
 const char* AluOrganisationName(AluOrganisation organisation);
 const char* PrecisionModeName(PrecisionMode mode);
 const char* TierName(Tier tier);
+const char* InstructionTranslationName(InstructionTranslation translation);
 std::optional<Tier> ParseTier(const std::string& name);
 
 struct OccupancyStep {
@@ -78,6 +85,13 @@ struct StageModel {
     Sourced occupancy_source;  // value unused; source/confidence of the steps
     std::string spill;
   } registers;
+  // What gpus[].instructions and gpus[].registers.peak count on this GPU
+  // ("instructions" in the model file; estimated issue slots when absent).
+  struct Instructions {
+    InstructionTranslation translation = InstructionTranslation::kIssueSlots;
+    std::string unit, registers_unit;
+    std::string source, confidence, note;
+  } instructions;
 };
 
 // A compiler target whose statistics `tierlint calibrate` compares this model

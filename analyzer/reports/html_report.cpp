@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "core/file_io.h"
-#include "cost/line_costs.h"
 #include "reports/html/assets.h"
 #include "reports/source_root.h"
 
@@ -115,31 +114,6 @@ class SourceFiles {
   Json files_ = Json::array();
 };
 
-bool IsVectorAlu(const std::string& alu) { return alu == "vec4" || alu == "wide_vector"; }
-
-// The report's per-line counts and a model's totals, for the heat map's
-// per-line cycles (cost/line_costs.h shares the totals among the lines).
-std::vector<LineWork> LineWorkOf(const Json& lines) {
-  std::vector<LineWork> work(lines.size());
-  for (size_t i = 0; i < lines.size(); ++i) {
-    const Json& alu = Child(lines[i], "alu");
-    work[i].simple = NumberAt(alu, "simple");
-    work[i].complex = NumberAt(alu, "complex");
-    work[i].vector_instructions = NumberAt(alu, "vector_instructions");
-    work[i].tex = NumberAt(lines[i], "tex");
-  }
-  return work;
-}
-
-PipeTotals PipeTotalsOf(const Json& total) {
-  PipeTotals totals;
-  totals.alu = NumberAt(total, "alu");
-  totals.alu_simple = NumberAt(total, "alu_simple");
-  totals.alu_complex = NumberAt(total, "alu_complex");
-  totals.tex = NumberAt(total, "tex");
-  return totals;
-}
-
 Json PipeJson(const Json& cycles) {
   Json j;
   for (const char* key : {"alu", "alu_simple", "alu_complex", "tex", "varying", "total"})
@@ -148,7 +122,46 @@ Json PipeJson(const Json& cycles) {
   return j;
 }
 
-Json ScoreJson(const Json& gpu, const Json& lines, bool vector_alu) {
+// The heat map of one model: each profile line's ALU and texture cycles from
+// the model's own per-line costs (gpus[].lines, whose rows name their file only
+// when it is not the input's), in the order of `lines`.
+Json HeatJson(const Json& gpu, const Json& lines, const std::string& input_file) {
+  std::map<std::pair<std::string, int>, size_t> index;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const std::string file = StringAt(lines[i], "file");
+    index.emplace(std::make_pair(file.empty() ? input_file : file, IntAt(lines[i], "line")), i);
+  }
+  Json alu = Json::array(), tex = Json::array();
+  std::vector<double> alu_cycles(lines.size(), 0), tex_cycles(lines.size(), 0);
+  const Json& costs = Child(gpu, "lines");
+  double lost_alu = NumberAt(Child(costs, "unattributed"), "alu");
+  double lost_tex = NumberAt(Child(costs, "unattributed"), "tex");
+  for (const Json& row : Child(costs, "rows")) {
+    // [line, instructions, alu, tex(, file)]
+    if (!row.is_array() || row.size() < 4 || !row[0].is_number() || !row[2].is_number() ||
+        !row[3].is_number())
+      continue;
+    const std::string file =
+        row.size() > 4 && row[4].is_string() ? row[4].get<std::string>() : input_file;
+    auto it = index.find({file, row[0].get<int>()});
+    if (it == index.end()) {  // a line the profile does not list: not on the page
+      lost_alu += row[2].get<double>();
+      lost_tex += row[3].get<double>();
+      continue;
+    }
+    alu_cycles[it->second] += row[2].get<double>();
+    tex_cycles[it->second] += row[3].get<double>();
+  }
+  for (size_t i = 0; i < lines.size(); ++i) {
+    alu.push_back(Number(alu_cycles[i]));
+    tex.push_back(Number(tex_cycles[i]));
+  }
+  return {{"alu", alu},
+          {"tex", tex},
+          {"unattributed", {{"alu", Number(lost_alu)}, {"tex", Number(lost_tex)}}}};
+}
+
+Json ScoreJson(const Json& gpu, const Json& lines, const std::string& input_file) {
   Json s;
   const Json& cycles = Child(gpu, "cycles");
   s["longest"] = PipeJson(Child(cycles, "longest"));
@@ -181,17 +194,7 @@ Json ScoreJson(const Json& gpu, const Json& lines, bool vector_alu) {
   s["percent_of_baseline"] = Child(gpu, "percent_of_baseline").is_number()
                                  ? Number(NumberAt(gpu, "percent_of_baseline"))
                                  : Json(nullptr);
-  const LineCycles heat = DistributeCyclesOverLines(
-      LineWorkOf(lines), PipeTotalsOf(Child(cycles, "total")), vector_alu);
-  Json alu = Json::array(), tex = Json::array();
-  for (size_t i = 0; i < heat.alu.size(); ++i) {
-    alu.push_back(Number(heat.alu[i]));
-    tex.push_back(Number(heat.tex[i]));
-  }
-  s["heat"] = {{"alu", alu},
-               {"tex", tex},
-               {"unattributed",
-                {{"alu", Number(heat.unattributed_alu)}, {"tex", Number(heat.unattributed_tex)}}}};
+  s["heat"] = HeatJson(gpu, lines, input_file);
   return s;
 }
 
@@ -380,14 +383,12 @@ Json HtmlData(const Json& report, const HtmlOptions& options, std::vector<std::s
   const Json& report_models = Child(report, "models");
   Json models = Json::array();
   std::map<std::string, size_t> model_index;
-  std::vector<bool> vector_alu;
   for (const Json& m : report_models) {
     Json model;
     for (const char* key :
          {"id", "name", "vendor", "architecture", "tier", "gles", "alu", "fragment_precision"})
       model[key] = StringAt(m, key);
     model_index[model["id"].get<std::string>()] = models.size();
-    vector_alu.push_back(IsVectorAlu(StringAt(m, "alu")));
     models.push_back(model);
   }
   data["models"] = models;
@@ -453,7 +454,7 @@ Json HtmlData(const Json& report, const HtmlOptions& options, std::vector<std::s
       for (const Json& gpu : input["gpus"]) {
         auto it = model_index.find(StringAt(gpu, "id"));
         if (it == model_index.end()) continue;
-        scores[it->second] = ScoreJson(gpu, lines, vector_alu[it->second]);
+        scores[it->second] = ScoreJson(gpu, lines, path);
       }
       in["scores"] = scores;
     }

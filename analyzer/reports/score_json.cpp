@@ -13,13 +13,54 @@ Json PipeCyclesToJson(const PipeCycles& c) {
               {"bound", c.bound()}};
 }
 
+namespace {
+
+// Per-line costs as rows [line, instructions, alu cycles, tex cycles] (compact:
+// a report holds one table per model and variant); lines of another file than
+// the input's own carry its name as a fifth column.
+Json LineCostsToJson(const ModelLineCosts& costs, const std::string& main_file) {
+  Json rows = Json::array();
+  for (const ModelLineCost& l : costs.lines) {
+    Json row = {l.line, Number(l.instructions), Number(l.alu), Number(l.tex)};
+    if (!l.file.empty() && l.file != main_file) row.push_back(l.file);
+    rows.push_back(row);
+  }
+  return Json{{"columns", {"line", "instructions", "alu", "tex"}},
+              {"rows", rows},
+              {"unattributed",
+               {{"instructions", Number(costs.unattributed_instructions)},
+                {"alu", Number(costs.unattributed_alu)},
+                {"tex", Number(costs.unattributed_tex)}}}};
+}
+
+}  // namespace
+
+std::string CyclesUnit(Stage stage) {
+  const char* thread = stage == Stage::kFragment ? "fragment"
+                       : stage == Stage::kVertex ? "vertex"
+                                                 : "invocation";
+  return std::string("cycles per ") + thread + " per core";
+}
+
 Json ScoreToJson(const GpuScore& score, const std::string& main_file) {
   const GpuModel& m = *score.model;
+  const StageModel& stage = m.stage(score.stage);
   Json j;
   j["id"] = m.id;
   j["name"] = m.name;
   j["tier"] = TierName(m.tier);
-  j["cycles"] = {{"longest", PipeCyclesToJson(score.longest)},
+  const InstructionCounts& i = score.instructions;
+  j["instructions"] = {{"longest", Number(i.longest)},
+                       {"shortest", Number(i.shortest)},
+                       {"total", Number(i.total)},
+                       {"complex", Number(i.complex)},
+                       {"fetches", Number(i.fetches)},
+                       {"unit", stage.instructions.unit},
+                       {"translation", InstructionTranslationName(stage.instructions.translation)},
+                       {"confidence", stage.instructions.confidence}};
+  j["cycles"] = {{"unit", CyclesUnit(score.stage)},
+                 {"threads_per_clock", Number(ThreadsPerClock(stage))},
+                 {"longest", PipeCyclesToJson(score.longest)},
                  {"shortest", PipeCyclesToJson(score.shortest)},
                  {"total", PipeCyclesToJson(score.total)}};
   j["longest_exact"] = score.longest_exact;
@@ -27,7 +68,8 @@ Json ScoreToJson(const GpuScore& score, const std::string& main_file) {
   j["alu_tex_ratio"] = Number(score.alu_tex_ratio);
   j["balance_point"] = Number(score.balance_point);
   j["registers"] = {{"peak", Number(score.registers)},
-                    {"unit", m.stage(score.stage).registers.vec4_granularity ? "vec4" : "scalar"},
+                    {"unit", stage.registers.vec4_granularity ? "vec4" : "scalar"},
+                    {"compiler_unit", stage.instructions.registers_unit},
                     {"file", Number(score.register_file)},
                     {"full_occupancy", Number(score.full_occupancy_registers)},
                     {"spills", score.spills},
@@ -56,7 +98,7 @@ Json ScoreToJson(const GpuScore& score, const std::string& main_file) {
     j["budget"] = nullptr;
   }
   j["unsupported"] = score.unsupported.empty() ? Json(nullptr) : Json(score.unsupported);
-  (void)main_file;
+  j["lines"] = LineCostsToJson(score.lines, main_file);
   return j;
 }
 

@@ -33,6 +33,7 @@ class HtmlReportTest : public ::testing::Test {
     auto models = LoadModels();
     ASSERT_TRUE(models) << models.error();
     static ModelSet model_set = std::move(models.value());
+    models_ = &model_set;
     auto selected = SelectModels(model_set, {}, std::nullopt);
     ASSERT_TRUE(selected) << selected.error();
     RunOptions options;
@@ -49,6 +50,7 @@ class HtmlReportTest : public ::testing::Test {
     delete data_;
   }
   static const Json& report() { return *report_; }
+  static const ModelSet& Models() { return *models_; }
   static const std::string& html() { return *html_; }
   static const Json& data() { return *data_; }
   static std::string FilePath(const Json& index) {
@@ -56,11 +58,13 @@ class HtmlReportTest : public ::testing::Test {
   }
 
   static Json* report_;
+  static const ModelSet* models_;
   static std::string* html_;
   static Json* data_;
 };
 
 Json* HtmlReportTest::report_ = nullptr;
+const ModelSet* HtmlReportTest::models_ = nullptr;
 std::string* HtmlReportTest::html_ = nullptr;
 Json* HtmlReportTest::data_ = nullptr;
 
@@ -145,8 +149,15 @@ TEST_F(HtmlReportTest, HeatMapLinesAddUpToTheTotals) {
                                 inputs[k]["gpus"][m]["id"].get<std::string>();
       EXPECT_NEAR(alu, total["alu"].get<double>(), tolerance) << where;
       EXPECT_NEAR(tex, total["tex"].get<double>(), tolerance) << where;
-      // Every bundled shader has line information: nothing is left over.
-      EXPECT_NEAR(heat["unattributed"]["alu"].get<double>(), 0, 1e-9) << where;
+      // Every bundled shader has line information: what no line takes is the
+      // model's per-shader issue slots (none on most models), and every fetch
+      // is on a line.
+      const GpuModel* model = Models().Find(inputs[k]["gpus"][m]["id"].get<std::string>());
+      ASSERT_NE(model, nullptr);
+      const StageModel& stage = model->stage(*ParseStage(inputs[k]["stage"].get<std::string>()));
+      const double fixed = stage.alu.per_shader_slots.value / stage.alu.lanes_per_core.value;
+      EXPECT_LE(heat["unattributed"]["alu"].get<double>(), fixed + 1e-3) << where;
+      if (fixed == 0) EXPECT_NEAR(heat["unattributed"]["alu"].get<double>(), 0, 1e-9) << where;
       EXPECT_NEAR(heat["unattributed"]["tex"].get<double>(), 0, 1e-9) << where;
       ++checked;
     }
@@ -230,23 +241,30 @@ TEST_F(HtmlReportTest, IsDeterministic) {
 Json TinyReport(const std::string& path) {
   Json pipe = {{"alu", 3},     {"alu_simple", 3},   {"alu_complex", 1}, {"tex", 2},
                {"varying", 1}, {"bound_cycles", 3}, {"total", 4},       {"bound", "alu"}};
-  Json gpu = {{"id", "m"},
-              {"name", "M"},
-              {"tier", "low"},
-              {"cycles", {{"longest", pipe}, {"shortest", pipe}, {"total", pipe}}},
-              {"longest_exact", true},
-              {"bound", "alu"},
-              {"alu_tex_ratio", 2},
-              {"balance_point", 4},
-              {"registers",
-               {{"peak", 5},
-                {"unit", "scalar"},
-                {"file", 64},
-                {"full_occupancy", 32},
-                {"spills", false},
-                {"peak_line", 2}}},
-              {"occupancy", {{"threads", 128}, {"max_threads", 128}, {"fraction", 1}}},
-              {"budget", nullptr}};
+  Json gpu = {
+      {"id", "m"},
+      {"name", "M"},
+      {"tier", "low"},
+      {"cycles", {{"longest", pipe}, {"shortest", pipe}, {"total", pipe}}},
+      {"longest_exact", true},
+      {"bound", "alu"},
+      {"alu_tex_ratio", 2},
+      {"balance_point", 4},
+      {"registers",
+       {{"peak", 5},
+        {"unit", "scalar"},
+        {"file", 64},
+        {"full_occupancy", 32},
+        {"spills", false},
+        {"peak_line", 2}}},
+      {"occupancy", {{"threads", 128}, {"max_threads", 128}, {"fraction", 1}}},
+      {"budget", nullptr},
+      // The model's own per-line costs: line 9 is not in the profile
+      // (and so not on the page), line 1 of an include is another line.
+      {"lines",
+       {{"columns", {"line", "instructions", "alu", "tex"}},
+        {"rows", {{1, 1.5, 0.75, 1}, {2, 4.5, 2.25, 1}, {9, 1, 0.5, 0}, {1, 2, 1, 0, "inc.glsl"}}},
+        {"unattributed", {{"instructions", 0}, {"alu", 0}, {"tex", 0}}}}}};
   auto line = [&](int n, int simple, int complex, int tex) {
     return Json{{"file", path},
                 {"line", n},
@@ -294,12 +312,14 @@ TEST(HtmlReport, MissingSourceKeepsThePerLineFigures) {
   EXPECT_TRUE(data["files"][0]["source"].is_null());
   EXPECT_TRUE(data["files"][0].contains("note"));
   const Json& heat = data["inputs"][0]["scores"][0]["heat"];
-  // Scalar ALU: simple 3 cycles over 2 + 4 ops, complex 1 cycle on line 2; the
-  // parallel complex slot (alu 3 = max(3, 1)) scales both by 3 / 4.
+  // The heat map shows the model's per-line costs as the report gives them
+  // (gpus[].lines), line by line; what lands on no shown line is unattributed.
   EXPECT_DOUBLE_EQ(heat["alu"][0].get<double>(), 0.75);
   EXPECT_DOUBLE_EQ(heat["alu"][1].get<double>(), 2.25);
   EXPECT_DOUBLE_EQ(heat["tex"][0].get<double>(), 1);
   EXPECT_DOUBLE_EQ(heat["tex"][1].get<double>(), 1);
+  EXPECT_DOUBLE_EQ(heat["unattributed"]["alu"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(heat["unattributed"]["tex"].get<double>(), 0);
 }
 
 // Only files inside the source root are embedded, whatever the path says: an

@@ -1,0 +1,94 @@
+#include "cost/instructions.h"
+
+#include <algorithm>
+
+namespace tierlint {
+namespace {
+
+double Positive(double v) { return v > 0 ? v : 1.0; }
+
+// Issue rate of simple work at one precision. FP16-only pipes run everything
+// at their one (FP16) rate; FP16* and FP32-FP16 pipes run relaxed values at the
+// FP16 rate; FP32-only and FP20 pipes ignore precision.
+double SimpleRate(Precision precision, const StageModel& stage) {
+  const double fp32 = stage.alu.simple_per_cycle.value;
+  const double fp16 = stage.alu.fp16_simple_per_cycle.value;
+  switch (stage.precision.mode) {
+    case PrecisionMode::kFp16Only:
+      return precision == Precision::kInt ? fp32 : fp16;
+    case PrecisionMode::kFp16Star:
+    case PrecisionMode::kFp32Fp16:
+      return precision == Precision::kFp16 ? fp16 : fp32;
+    case PrecisionMode::kFp32:
+    case PrecisionMode::kFp20:
+      return fp32;
+  }
+  return fp32;
+}
+
+}  // namespace
+
+double ThreadsPerClock(const StageModel& stage) { return Positive(stage.alu.lanes_per_core.value); }
+
+double SimpleInstructions(const AluByPrecision& alu, const StageModel& stage) {
+  double issued_total = 0;
+  for (size_t p = 0; p < kPrecisionCount; ++p) {
+    const AluWork& work = alu.by_precision[p];
+    // Vector pipes issue vector instructions; scalar pipes issue components,
+    // without the dead ones where the compiler drops them.
+    const bool drop = stage.alu.removes_dead_lanes && !stage.alu.is_vector();
+    double issued =
+        stage.alu.is_vector() ? work.vector : work.simple - (drop ? work.dead_simple : 0);
+    if (!stage.alu.fused_mad)
+      issued += stage.alu.is_vector() ? work.fused_vector
+                                      : work.fused_simple - (drop ? work.dead_fused_simple : 0);
+    issued_total += issued / Positive(SimpleRate(static_cast<Precision>(p), stage));
+  }
+  return issued_total;
+}
+
+double ComplexOps(const AluByPrecision& alu, const StageModel& stage) {
+  const AluWork sum = alu.Sum();
+  double ops = sum.complex_total();
+  // Complex ops are scalar on every pipe: a dead component's is never issued
+  // where the compiler drops dead components.
+  if (stage.alu.removes_dead_lanes)
+    for (double dead : sum.dead_complex) ops -= dead;
+  return ops;
+}
+
+double ComplexInstructions(const AluByPrecision& alu, const StageModel& stage) {
+  const AluWork sum = alu.Sum();
+  const bool drop = stage.alu.removes_dead_lanes;
+  double issued = 0;
+  for (size_t k = 0; k < kComplexOpCount; ++k)
+    issued +=
+        (sum.complex[k] - (drop ? sum.dead_complex[k] : 0)) * stage.alu.complex_cycles[k].value;
+  return issued / Positive(stage.alu.complex_per_cycle.value);
+}
+
+double IssueSlots(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
+  const BlockWork& work = analysis.op_counts().blocks()[block];
+  // The first block of a SPIR-V function is its entry: every run passes it
+  // once, so the per-shader slots are charged there (and so to every path).
+  const double fixed = block == 0 ? stage.alu.per_shader_slots.value : 0;
+  return fixed + static_cast<double>(work.fetches.size()) * stage.texture.alu_slots_per_fetch.value;
+}
+
+AluIssue BlockAluIssue(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
+  const BlockWork& work = analysis.op_counts().blocks()[block];
+  AluIssue issue;
+  issue.simple = SimpleInstructions(work.alu, stage) + IssueSlots(analysis, block, stage);
+  issue.complex = ComplexInstructions(work.alu, stage);
+  issue.alu = stage.alu.complex_issue == ComplexIssue::kShared
+                  ? issue.simple + issue.complex
+                  : std::max(issue.simple, issue.complex);
+  return issue;
+}
+
+double PathInstructions(const PipeCycles& per_thread, const StageModel& stage) {
+  return stage.instructions.translation == InstructionTranslation::kWords ? per_thread.estimated()
+                                                                          : per_thread.alu;
+}
+
+}  // namespace tierlint
