@@ -40,7 +40,9 @@ Result<ReferenceProfile> ProfileForTarget(const std::string& target, ReferenceFo
     p.cycles_why =
         "scheduled instruction words: the PP and the GP issue one word per clock, and a word "
         "holds the varying, texture and ALU stages together, so the word count is the time of "
-        "the whole shader, compared with the model's estimate over all pipes";
+        "the whole shader: the model's instruction words (its `words` translation: the estimate "
+        "over "
+        "all pipes per thread)";
     p.measure = CyclesMeasure::kEstimate;
     p.units = CycleUnits::kPerThread;
     if (target == "lima-pp") {
@@ -54,7 +56,8 @@ Result<ReferenceProfile> ProfileForTarget(const std::string& target, ReferenceFo
     p.cycles = "bundles";
     p.cycles_why =
         "VLIW bundles, the closest proxy of arithmetic cycles; an issue count that does not see "
-        "the texture unit's throughput, compared with the model's arithmetic pipe";
+        "the texture unit's throughput: the model's bundles (its `issue_slots` translation: the "
+        "arithmetic pipe per thread)";
     p.measure = CyclesMeasure::kAlu;
     p.units = CycleUnits::kPerThread;
     p.registers = {{"registers", 1.0}};
@@ -76,7 +79,9 @@ Result<ReferenceProfile> ProfileForTarget(const std::string& target, ReferenceFo
         "issue slots including nops and (rpt) repeats: a3xx/a4xx have no ALU interlocks, so the "
         "nops the scheduler inserts are slots the wave really waits; non_nops would count work "
         "only and hide latency that a mostly-dependent shader pays. An issue count that does "
-        "not see the texture unit's throughput, compared with the model's arithmetic pipe";
+        "not see the texture unit's throughput: the model's slots (its `issue_slots` translation: "
+        "the "
+        "arithmetic pipe per thread)";
     p.measure = CyclesMeasure::kAlu;
     p.units = CycleUnits::kPerThread;
     p.registers = {{"full", 1.0}, {"half", 0.5}};

@@ -31,7 +31,7 @@ enum class CyclesMeasure {
 };
 // What one reference cycle means.
 enum class CycleUnits {
-  kPerThread,  // issue slots of one thread (shader-db): model cycles x lanes_per_core
+  kPerThread,  // issue slots of one thread (shader-db): the model's instructions per thread
   kPerCore,    // cycles per thread per core (malioc): the model's own unit
 };
 

@@ -37,9 +37,16 @@ std::string CalibrationText(const CalibrationReport& report, size_t worst) {
     if (g.apart) out << ", " << g.apart << " " << report.apart_label;
     if (g.failed) out << ", " << g.failed << " not analyzed";
     out << ") - " << g.why << "\n";
-    out << "  cycles    = " << g.profile.cycles << " vs tierlint's "
-        << CyclesMeasureName(g.profile.measure) << " cycles per " << CycleUnitsName(g.profile.units)
-        << ": " << g.profile.cycles_why << "\n";
+    // A per-thread count is compared with the model's instructions directly
+    // (gpus[].instructions.total); malioc's per-core cycles with the estimate.
+    if (g.profile.units == CycleUnits::kPerThread)
+      out << "  cycles    = " << g.profile.cycles
+          << " vs tierlint's instructions per thread (gpus[].instructions.total, no factor): "
+          << g.profile.cycles_why << "\n";
+    else
+      out << "  cycles    = " << g.profile.cycles << " vs tierlint's "
+          << CyclesMeasureName(g.profile.measure) << " cycles per "
+          << CycleUnitsName(g.profile.units) << ": " << g.profile.cycles_why << "\n";
     if (!g.profile.registers.empty()) {
       out << "  registers =";
       for (const auto& [column, weight] : g.profile.registers)

@@ -79,11 +79,21 @@ std::string RenderMatrix(const Json& report) {
     return cell;
   });
   out +=
-      "\nlongest-path cycles per fragment (per vertex for .vert) on one core; A = ALU-bound,\n"
+      "\nlongest-path cycles per fragment per core (per vertex for .vert): the instructions one\n"
+      "thread issues (below) over the threads a core issues per clock; A = ALU-bound,\n"
       "T = texture-bound, V = varying-bound; ! = over the tier budget; x = the GPU cannot run\n"
       "the shader as written (gpus[].unsupported says why): its cost is the cost of a port\n";
   if (any_inexact)
     out += "+ = at least: a loop with an unknown trip count is counted as one iteration\n";
+  out += "\n";
+  out += Table(report, "instructions/thread", [](const Json&, const Json& g) {
+    if (!g.contains("instructions")) return std::string("-");
+    return FormatFixed(g.at("instructions").at("longest").get<double>(), 1);
+  });
+  out +=
+      "\nlongest-path instructions per thread in each GPU's compiler unit\n"
+      "(gpus[].instructions.unit: lima words, Midgard bundles, ir3 slots; estimated issue slots\n"
+      "on GPUs without a reference compiler)\n";
   return out;
 }
 
