@@ -84,6 +84,8 @@ std::string FitNote(const CalibrationReport& report, const GroupReport& group, c
   s << " mean |ln(model/reference)| of ";
   if (registers)
     s << "the register estimate against the reference's registers";
+  else if (group.profile.units == CycleUnits::kPerThread)
+    s << "tierlint's instructions per thread against " << group.profile.cycles;
   else
     s << "tierlint's " << CyclesMeasureName(group.profile.measure) << " cycles (per "
       << CycleUnitsName(group.profile.units) << ") against " << group.profile.cycles;
