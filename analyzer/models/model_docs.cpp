@@ -299,6 +299,15 @@ void ModelSection(std::ostringstream& md, const GpuModel& m, const Prose& prose)
     md << "| " << Cell(r.label) << " | " << Cell(r.value) << " | " << Cell(r.confidence) << " | "
        << Cell(r.source) << " |\n";
 
+  // What gpus[].instructions and registers.peak count on this GPU, per stage.
+  md << "\nInstructions per thread (`gpus[].instructions`):";
+  for (Stage s : {Stage::kFragment, Stage::kVertex}) {
+    const StageModel::Instructions& i = m.stage(s).instructions;
+    md << (s == Stage::kFragment ? " fragment: " : "; vertex: ") << i.unit << " ("
+       << InstructionTranslationName(i.translation) << ", " << i.confidence << "), registers in "
+       << i.registers_unit;
+  }
+  md << ".\n";
   if (!m.calibration_targets.empty()) {
     md << "\nCalibrated by default (`tierlint calibrate --gpu " << m.id << "`) against";
     for (size_t i = 0; i < m.calibration_targets.size(); ++i)

@@ -33,9 +33,9 @@ struct HtmlOptions {
 // holds two things the report does not have in this form:
 // - inputs[].scores[m].heat: per source line, the cycles of the model's
 //   emitted code attributed to that line ({"alu": [...], "tex": [...]}, in the
-//   order of inputs[].lines), see DistributeCyclesOverLines in
-//   cost/line_costs.h; the sums over the lines plus heat.unattributed equal
-//   gpus[].cycles.total.{alu,tex}.
+//   order of inputs[].lines), read from the report's gpus[].lines (the cost
+//   engine's per-line costs, cost/line_costs.h); the sums over the lines plus
+//   heat.unattributed equal gpus[].cycles.total.{alu,tex}.
 // - keyword_deltas: per file with variants, what each keyword costs per model.
 // `warnings`, when given, gets the lines to print about the source files not
 // embedded because they are missing or outside the source root.
