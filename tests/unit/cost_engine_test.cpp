@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/json.h"
 #include "models/embedded.h"
 #include "models/gpu_model.h"
 #include "test_util.h"
@@ -350,6 +351,30 @@ TEST(ModelLoading, BrokenModelsGiveErrorsNamingFileAndKey) {
   auto malformed = ParseModel(good.substr(0, good.size() / 2), "g6x30.json");
   ASSERT_FALSE(malformed.ok());
   EXPECT_NE(malformed.error().find("g6x30.json:"), std::string::npos) << malformed.error();
+  // The instruction unit's translation is one of the kinds the code knows.
+  const std::string kind = "\"translation\": \"issue_slots\"";
+  ASSERT_NE(good.find(kind), std::string::npos);
+  auto translation = ParseModel(
+      std::string(good).replace(good.find(kind), kind.size(), "\"translation\": \"bundles\""),
+      "g6x30.json");
+  ASSERT_FALSE(translation.ok());
+  EXPECT_NE(translation.error().find("g6x30.json"), std::string::npos) << translation.error();
+  EXPECT_NE(translation.error().find("translation"), std::string::npos) << translation.error();
+}
+
+// A model file written before the instruction unit existed still loads: its
+// stages count the arithmetic pipe's issue slots, an estimated unit.
+TEST(ModelLoading, ModelWithoutInstructionsBlockCountsEstimatedIssueSlots) {
+  std::ifstream in(testing::SourceDir() + "/gpu_models/g6x30.json");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  Json j = Json::parse(ss.str());
+  for (const char* stage : {"fragment", "vertex"}) j["stages"][stage].erase("instructions");
+  auto model = ParseModel(j.dump(2), "g6x30.json");
+  ASSERT_TRUE(model.ok()) << model.error();
+  EXPECT_EQ(model->fragment.instructions.translation, InstructionTranslation::kIssueSlots);
+  EXPECT_EQ(model->fragment.instructions.confidence, "estimated");
+  EXPECT_FALSE(model->fragment.instructions.unit.empty());
 }
 
 }  // namespace
