@@ -358,7 +358,7 @@ StageFit FitStage(const GpuModel& model, Stage stage, const TierBudget& budget,
       std::ostringstream why;
       if (n == 0 && available > 0)
         why << "does not change the compared quantity ("
-            << (p.registers ? "registers" : CyclesMeasureName(options.measure))
+            << (p.registers ? "registers" : ComparedQuantityName(options.measure, options.units))
             << ") on any training shader";
       else
         why << n << " training shader" << (n == 1 ? " exercises" : "s exercise") << " it ("

@@ -84,10 +84,11 @@ Json CalibrationJson(const CalibrationReport& report, size_t worst) {
     group["stage"] = StageName(g.stage);
     group["why"] = g.why;
     Json proxies;
-    proxies["cycles"] = {{"column", g.profile.cycles},
-                         {"compared_with", CyclesMeasureName(g.profile.measure)},
-                         {"units", CycleUnitsName(g.profile.units)},
-                         {"why", g.profile.cycles_why}};
+    proxies["cycles"] = {
+        {"column", g.profile.cycles},
+        {"compared_with", ComparedQuantityName(g.profile.measure, g.profile.units)},
+        {"units", CycleUnitsName(g.profile.units)},
+        {"why", g.profile.cycles_why}};
     Json regs = Json::array();
     for (const auto& [column, weight] : g.profile.registers)
       regs.push_back({{"column", column}, {"weight", Number(weight)}});

@@ -10,6 +10,10 @@ const char* CycleUnitsName(CycleUnits units) {
   return units == CycleUnits::kPerThread ? "thread" : "core";
 }
 
+const char* ComparedQuantityName(CyclesMeasure measure, CycleUnits units) {
+  return units == CycleUnits::kPerThread ? "instructions" : CyclesMeasureName(measure);
+}
+
 namespace {
 
 bool StartsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }

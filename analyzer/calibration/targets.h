@@ -37,6 +37,9 @@ enum class CycleUnits {
 
 const char* CyclesMeasureName(CyclesMeasure measure);  // "estimate", "alu"
 const char* CycleUnitsName(CycleUnits units);          // "thread", "core"
+// What a cycle proxy is compared with: "instructions" (per thread, any
+// measure: the model's translation decides), else the measure's name.
+const char* ComparedQuantityName(CyclesMeasure measure, CycleUnits units);
 
 // How one target's statistics map onto tierlint's numbers. An empty column
 // name means the compiler prints no such statistic.

@@ -341,6 +341,27 @@ TEST(CalibrationFit, TextureNumbersDoNotMoveAnAluComparison) {
 
 // ---- a whole run --------------------------------------------------------------
 
+// A shader-db count (per thread) is compared with the model's instructions as
+// `analyze` reports them (gpus[].instructions.total), whatever the family's
+// translation; malioc's per-core cycles with the estimate in cycles.
+TEST(CalibrationStatic, PerThreadCountsAreComparedWithTheInstructions) {
+  auto models = LoadModels();
+  ASSERT_TRUE(models) << models.error();
+  AnalyzedInput input = AnalyzeOk(RolledLoop(4));
+  for (const char* id : {"mali-400-mp", "mali-t760", "adreno-3x0"}) {
+    const GpuModel& model = *models->Find(id);
+    const GpuScore score = ScoreOnModel(*input.analysis, model, models->budget(model.tier));
+    EXPECT_DOUBLE_EQ(
+        PredictCycles(*input.analysis, model.fragment, CyclesMeasure::kAlu, CycleUnits::kPerThread),
+        score.instructions.total)
+        << id;
+    EXPECT_DOUBLE_EQ(PredictCycles(*input.analysis, model.fragment, CyclesMeasure::kEstimate,
+                                   CycleUnits::kPerCore),
+                     score.total.estimated())
+        << id;
+  }
+}
+
 TEST(CalibrationRun, ComparesAndFitsTheSmallFixture) {
   CalibrateOptions options;
   options.reference = DataDir() + "/stats_small.csv";
@@ -369,6 +390,7 @@ TEST(CalibrationRun, ComparesAndFitsTheSmallFixture) {
   const Json json = CalibrationJson(*report);
   EXPECT_EQ(json["schema"]["name"], "tierlint-calibration");
   EXPECT_EQ(json["groups"][0]["proxies"]["cycles"]["column"], "inst");
+  EXPECT_EQ(json["groups"][0]["proxies"]["cycles"]["compared_with"], "instructions");
   EXPECT_FALSE(CalibrationText(*report).empty());
 }
 
