@@ -31,12 +31,15 @@ enum class CyclesMeasure {
 };
 // What one reference cycle means.
 enum class CycleUnits {
-  kPerThread,  // issue slots of one thread (shader-db): model cycles x lanes_per_core
+  kPerThread,  // issue slots of one thread (shader-db): the model's instructions per thread
   kPerCore,    // cycles per thread per core (malioc): the model's own unit
 };
 
 const char* CyclesMeasureName(CyclesMeasure measure);  // "estimate", "alu"
 const char* CycleUnitsName(CycleUnits units);          // "thread", "core"
+// What a cycle proxy is compared with: "instructions" (per thread, any
+// measure: the model's translation decides), else the measure's name.
+const char* ComparedQuantityName(CyclesMeasure measure, CycleUnits units);
 
 // How one target's statistics map onto tierlint's numbers. An empty column
 // name means the compiler prints no such statistic.
