@@ -1,6 +1,7 @@
 #include "analyses/op_counts.h"
 
 #include "analyses/lane_usage.h"
+#include "analyses/lane_values.h"
 #include "ir/source_lines.h"
 
 #include <algorithm>
@@ -114,8 +115,8 @@ AluByPrecision AluByPrecision::operator*(double factor) const {
 }
 
 OpCounts::OpCounts(const ir::Module& module, const ir::Function& function, const ControlFlow& cfg,
-                   bool fragment_stage, const LaneUsage* lanes)
-    : module_(module), fragment_stage_(fragment_stage), lanes_(lanes) {
+                   bool fragment_stage, const LaneUsage* lanes, const LaneValues* lane_values)
+    : module_(module), fragment_stage_(fragment_stage), lanes_(lanes), lane_values_(lane_values) {
   (void)cfg;
   blocks_.resize(function.blocks.size());
   for (uint32_t b = 0; b < function.blocks.size(); ++b) {
@@ -159,21 +160,35 @@ AluWork OpCounts::ArithmeticWork(const ir::Instruction& instruction,
   const uint32_t result_n = module_.ComponentCount(instruction.type);
   AluWork work = ComponentWork(instruction, entry, result_n);
   const ir::Type* type = module_.type(instruction.type);
-  if (!lanes_ || !type || type->kind != ir::TypeKind::kVector || result_n > 64) return work;
+  if (!type || type->kind != ir::TypeKind::kVector || result_n > 64) return work;
   // Only what is component-wise in the result shrinks with it: reductions
   // (dot, length) have a scalar result, and matrix products refine by row.
   if (entry.basis == OpCostEntry::Basis::kOperand) return work;
   const uint64_t all = result_n == 64 ? ~0ull : (1ull << result_n) - 1;
-  const uint32_t used =
-      static_cast<uint32_t>(__builtin_popcountll(lanes_->DemandedMask(instruction.result) & all));
+  work.complex = LaneComplex(instruction, entry, all);
+  if (!lanes_) return work;
+  const uint64_t demanded = lanes_->DemandedMask(instruction.result) & all;
+  const uint32_t used = static_cast<uint32_t>(__builtin_popcountll(demanded));
   // 0 = unknown or unused (dead code that spirv-opt left): no claim either way.
   if (used == 0 || used >= result_n) return work;
   const AluWork live = ComponentWork(instruction, entry, used);
   work.dead_simple = std::max(0.0, work.simple - live.simple);
   work.dead_fused_simple = std::max(0.0, work.fused_simple - live.fused_simple);
+  const std::array<double, kComplexOpCount> live_complex =
+      LaneComplex(instruction, entry, demanded);
   for (size_t k = 0; k < kComplexOpCount; ++k)
-    work.dead_complex[k] = std::max(0.0, work.complex[k] - live.complex[k]);
+    work.dead_complex[k] = std::max(0.0, work.complex[k] - live_complex[k]);
   return work;
+}
+
+std::array<double, kComplexOpCount> OpCounts::LaneComplex(const ir::Instruction& instruction,
+                                                          const OpCostEntry& entry,
+                                                          uint64_t mask) const {
+  const uint32_t lanes = static_cast<uint32_t>(__builtin_popcountll(mask));
+  const uint32_t distinct = lane_values_ && entry.component_wise
+                                ? lane_values_->DistinctLanes(instruction.result, mask)
+                                : lanes;
+  return ComponentWork(instruction, entry, std::min(lanes, distinct)).complex;
 }
 
 AluWork OpCounts::ComponentWork(const ir::Instruction& instruction, const OpCostEntry& entry,
@@ -216,6 +231,12 @@ AluWork OpCounts::ComponentWork(const ir::Instruction& instruction, const OpCost
           std::all_of(d->operands.begin(), d->operands.end(),
                       [&](uint32_t c) { return c == d->operands[0]; }))
         reciprocals = 1;  // a splat divisor shares one reciprocal
+      // A divisor whose lanes repeat values (vec3(s) * k) shares their reciprocals.
+      const ir::Instruction* divisor_def = module_.def(divisor);
+      if (lane_values_ && divisor_def && module_.ComponentCount(divisor_def->type) == result_n)
+        reciprocals = std::min<double>(
+            reciprocals,
+            lane_values_->DistinctLanes(divisor, (1ull << std::min(result_n, 63u)) - 1));
       work.complex[static_cast<size_t>(ComplexOp::kRcp)] = reciprocals;
       return work;
     }

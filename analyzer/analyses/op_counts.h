@@ -15,7 +15,8 @@
 
 namespace tierlint {
 
-class LaneUsage;  // analyses/lane_usage.h
+class LaneUsage;   // analyses/lane_usage.h
+class LaneValues;  // analyses/lane_values.h
 
 enum class Precision : uint8_t { kFp32, kFp16, kInt, kCount };
 constexpr size_t kPrecisionCount = static_cast<size_t>(Precision::kCount);
@@ -95,9 +96,12 @@ struct LineCounts {
 class OpCounts {
  public:
   // `lanes`, when given, marks the work on result components nothing reads
-  // (AluWork::dead_*).
+  // (AluWork::dead_*). `lane_values`, when given, counts the complex ops of a
+  // component-wise op once per distinct lane value (pow(vec3(x), vec3(y)) is
+  // one log2 and one exp2 after scalarization and CSE: lane_values.h).
   OpCounts(const ir::Module& module, const ir::Function& function, const ControlFlow& cfg,
-           bool fragment_stage, const LaneUsage* lanes = nullptr);
+           bool fragment_stage, const LaneUsage* lanes = nullptr,
+           const LaneValues* lane_values = nullptr);
 
   const std::vector<BlockWork>& blocks() const { return blocks_; }
   const std::vector<TextureFetch>& fetches() const { return fetches_; }
@@ -122,6 +126,10 @@ class OpCounts {
   // The work of the instruction computing `result_n` components of its result.
   AluWork ComponentWork(const ir::Instruction& instruction, const OpCostEntry& entry,
                         uint32_t result_n) const;
+  // The complex ops of the instruction's components in `mask`: one per
+  // distinct lane value where the op is component-wise.
+  std::array<double, kComplexOpCount> LaneComplex(const ir::Instruction& instruction,
+                                                  const OpCostEntry& entry, uint64_t mask) const;
   TextureFetch AnalyzeFetch(const ir::Instruction& instruction, uint32_t block) const;
   bool IsDirectVarying(ir::Id value) const;
   // The value of a constant whose components are all equal (vec3(2.0), 2.0).
@@ -133,6 +141,7 @@ class OpCounts {
   const ir::Module& module_;
   bool fragment_stage_;
   const LaneUsage* lanes_;
+  const LaneValues* lane_values_;
   std::vector<BlockWork> blocks_;
   std::vector<TextureFetch> fetches_;
   std::map<LineKey, LineCounts> lines_;

@@ -27,8 +27,9 @@ const ControlFlow& ShaderAnalysis::control_flow() {
 
 const OpCounts& ShaderAnalysis::op_counts() {
   if (!op_counts_)
-    op_counts_ = std::make_unique<OpCounts>(module_, *entry_, control_flow(),
-                                            stage_ == Stage::kFragment, &lane_usage());
+    op_counts_ =
+        std::make_unique<OpCounts>(module_, *entry_, control_flow(), stage_ == Stage::kFragment,
+                                   &lane_usage(), &lane_values());
   return *op_counts_;
 }
 
@@ -64,6 +65,11 @@ namespace tierlint {
 const LaneUsage& ShaderAnalysis::lane_usage() {
   if (!lane_usage_) lane_usage_ = std::make_unique<LaneUsage>(module_, *entry_);
   return *lane_usage_;
+}
+
+const LaneValues& ShaderAnalysis::lane_values() {
+  if (!lane_values_) lane_values_ = std::make_unique<LaneValues>(module_, *entry_);
+  return *lane_values_;
 }
 
 void ShaderAnalysis::set_source_text(std::string text, std::string file) {

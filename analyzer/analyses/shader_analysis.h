@@ -12,6 +12,7 @@
 #include "analyses/control_flow.h"
 #include "analyses/fp16_hazards.h"
 #include "analyses/lane_usage.h"
+#include "analyses/lane_values.h"
 #include "analyses/op_counts.h"
 #include "analyses/register_pressure.h"
 #include "analyses/value_ranges.h"
@@ -44,6 +45,7 @@ class ShaderAnalysis {
   const Profile& profile();
   const RegisterPressure& register_pressure();
   const LaneUsage& lane_usage();
+  const LaneValues& lane_values();
 
   // Inputs of the range analyses. Each call drops the ranges and hazards built
   // so far (references to them become invalid): call these before first use.
@@ -75,6 +77,7 @@ class ShaderAnalysis {
   std::unique_ptr<Profile> profile_;
   std::unique_ptr<RegisterPressure> register_pressure_;
   std::unique_ptr<LaneUsage> lane_usage_;
+  std::unique_ptr<LaneValues> lane_values_;
   std::string source_text_;
   std::string source_file_;
   UserRanges user_ranges_;

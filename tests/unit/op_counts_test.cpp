@@ -114,6 +114,34 @@ TEST(OpCounts, VectorBySplatDivisionSharesOneRcp) {
   EXPECT_EQ(ComplexCount(input.analysis->profile().longest, ComplexOp::kRcp), 1);
 }
 
+// Complex ops on vectors built from one scalar: after scalarization and CSE
+// (lane_values.h) the compiler issues one per distinct lane value. Mesa 22.3.6's
+// ir3 prints 2 cat4 for pow(vec3(x), vec3(y)) (bench/reference-compilers).
+TEST(OpCounts, PowOfSplatsIsOneLogAndOneExp) {
+  auto input = AnalyzeOk(Frag("", "o = vec4(pow(vec3(v.x), vec3(v.y)), 1.0);"));
+  const PathCounts& c = input.analysis->profile().longest;
+  EXPECT_EQ(ComplexCount(c, ComplexOp::kLog), 1);
+  EXPECT_EQ(ComplexCount(c, ComplexOp::kExp), 1);
+}
+
+TEST(OpCounts, ComplexOpsCountOncePerDistinctLaneValue) {
+  // vec4(s) * k has four equal lanes, so its sin is one; vec2(s, t) has two;
+  // v.xyz three; (x, x, y, x) two.
+  auto splat =
+      AnalyzeOk(Frag("", "o = sin(vec4(v.x) * 1.5) + vec4(exp2(vec2(v.x, v.y)), 0.0, 0.0);"));
+  EXPECT_EQ(ComplexCount(splat.analysis->profile().longest, ComplexOp::kSinCos), 1);
+  EXPECT_EQ(ComplexCount(splat.analysis->profile().longest, ComplexOp::kExp), 2);
+  auto distinct =
+      AnalyzeOk(Frag("", "o = vec4(exp2(v.xyz), 1.0) + sin(vec4(v.x, v.x, v.y, v.x));"));
+  EXPECT_EQ(ComplexCount(distinct.analysis->profile().longest, ComplexOp::kExp), 3);
+  EXPECT_EQ(ComplexCount(distinct.analysis->profile().longest, ComplexOp::kSinCos), 2);
+}
+
+TEST(OpCounts, DivisionBySplatOfAComputedScalarSharesOneRcp) {
+  auto input = AnalyzeOk(Frag("", "o = vec4(v.xyz / (vec3(v.w) + 2.0), 1.0);"));
+  EXPECT_EQ(ComplexCount(input.analysis->profile().longest, ComplexOp::kRcp), 1);
+}
+
 TEST(OpCounts, DivisionByConstantIsAMultiply) {
   auto input = AnalyzeOk(Frag("", "o = v / 3.0;"));
   const PathCounts& c = input.analysis->profile().longest;
