@@ -288,12 +288,21 @@ const std::unordered_map<uint32_t, OpCostEntry>& Std450Table() {
       {GLSLstd450Cos, WithComplex(PerComponent("cos"), R::kSinCos, 1) | kComponentWise},
       {GLSLstd450Tan,
        WithComplex(PerComponent("tan", 2), R::kSinCos, 2, 0, R::kRcp, 1) | kComponentWise},
-      // Inverse trigonometry: polynomial approximations (about 8 simple ops) plus one
-      // reciprocal or square root, as Mesa's nir_lower lowers them.
+      // Inverse trigonometry as Mesa 22.3 lowers it. asin / acos: the GLSL
+      // builtins' asin_expr (builtin_functions.cpp), a cubic in |x| times
+      // sqrt(1 - |x|) with a sign fix-up: 8 ops and a sqrt. atan: nir_atan
+      // (nir_builtin_builder.c), a range reduction min / max / divide, an
+      // odd polynomial of degree 11 (5 powers, 6 terms summed as MADs), the
+      // range and sign fix-ups: 20 ops and one rcp. atan2: nir_atan2 adds the
+      // half-plane flip, the scaling against overflow, its own reciprocal
+      // and the quadrant sign: 38 ops and two rcp. ir3 (Mesa 22.3.6, a330)
+      // issues exactly these cat2 + cat3 and cat4 counts over a one-MAD
+      // shader (bench/reference-compilers: atan 20 + 1, atan2 38 + 2, asin
+      // and acos 8 + 1); tierlint had atan at 8 + 1 and atan2 at 10 + 1.
       {GLSLstd450Asin, WithComplex(PerComponent("asin", 8), R::kSqrt, 1) | kComponentWise},
       {GLSLstd450Acos, WithComplex(PerComponent("acos", 8), R::kSqrt, 1) | kComponentWise},
-      {GLSLstd450Atan, WithComplex(PerComponent("atan", 8), R::kRcp, 1) | kComponentWise},
-      {GLSLstd450Atan2, WithComplex(PerComponent("atan2", 10), R::kRcp, 1) | kComponentWise},
+      {GLSLstd450Atan, WithComplex(PerComponent("atan", 20), R::kRcp, 1) | kComponentWise},
+      {GLSLstd450Atan2, WithComplex(PerComponent("atan2", 38), R::kRcp, 2) | kComponentWise},
       {GLSLstd450Sinh, WithComplex(PerComponent("sinh", 3), R::kExp, 2) | kComponentWise},
       {GLSLstd450Cosh, WithComplex(PerComponent("cosh", 3), R::kExp, 2) | kComponentWise},
       {GLSLstd450Tanh,

@@ -142,6 +142,20 @@ TEST(OpCounts, DivisionBySplatOfAComputedScalarSharesOneRcp) {
   EXPECT_EQ(ComplexCount(input.analysis->profile().longest, ComplexOp::kRcp), 1);
 }
 
+// Inverse trigonometry as Mesa's lowering emits it (op_table.cpp cites the
+// source); ir3 prints these counts over a one-MAD shader.
+TEST(OpCounts, AtanIsAPolynomialAndOneRcp) {
+  auto one = AnalyzeOk(Frag("", "o = vec4(atan(v.x));"));
+  EXPECT_EQ(one.analysis->profile().longest.alu.Sum().simple, 20);
+  EXPECT_EQ(ComplexCount(one.analysis->profile().longest, ComplexOp::kRcp), 1);
+  auto two = AnalyzeOk(Frag("", "o = vec4(atan(v.x, v.y));"));
+  EXPECT_EQ(two.analysis->profile().longest.alu.Sum().simple, 38);
+  EXPECT_EQ(ComplexCount(two.analysis->profile().longest, ComplexOp::kRcp), 2);
+  auto asin_of = AnalyzeOk(Frag("", "o = vec4(asin(v.x));"));
+  EXPECT_EQ(asin_of.analysis->profile().longest.alu.Sum().simple, 8);
+  EXPECT_EQ(ComplexCount(asin_of.analysis->profile().longest, ComplexOp::kSqrt), 1);
+}
+
 TEST(OpCounts, DivisionByConstantIsAMultiply) {
   auto input = AnalyzeOk(Frag("", "o = v / 3.0;"));
   const PathCounts& c = input.analysis->profile().longest;
