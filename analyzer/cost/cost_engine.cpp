@@ -88,11 +88,37 @@ double FetchCycles(const TextureFetch& fetch, const StageModel& stage) {
 double IssueSlotCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
   const BlockWork& work = analysis.op_counts().blocks()[block];
   // The first block of a SPIR-V function is its entry: every run passes it
-  // once, so the per-shader slots are charged there (and so to every path).
-  const double fixed = block == 0 ? stage.alu.per_shader_slots.value : 0;
+  // once, so the per-shader slots are charged there (and so to every path),
+  // and so is the spill code of the registers above the file (it stores and
+  // reloads around the peak, on whichever path reaches it).
+  double fixed = 0;
+  if (block == 0) {
+    fixed = stage.alu.per_shader_slots.value;
+    const double per_spill = stage.registers.spill_slots_per_register.value;
+    if (per_spill > 0)
+      fixed += per_spill *
+               std::max(0.0, RegisterPeak(analysis, stage) - stage.registers.file_per_thread.value);
+  }
   const double slots =
       fixed + static_cast<double>(work.fetches.size()) * stage.texture.alu_slots_per_fetch.value;
   return slots / Positive(stage.alu.lanes_per_core.value);
+}
+
+double RegisterPeak(ShaderAnalysis& analysis, const StageModel& stage, const LivePoint** at) {
+  // vec4-granular files count live values (FP16 packed per the model); scalar
+  // files count live 32-bit components.
+  const RegisterPressure& pressure = analysis.register_pressure();
+  const double fp16_pack = Positive(stage.registers.fp16_per_register.value);
+  double peak = 0;
+  const LivePoint* point = pressure.Peak(
+      [&](const LivePoint& p) {
+        return stage.registers.vec4_granularity
+                   ? p.vec4_fp32 + std::ceil(p.vec4_fp16 / fp16_pack)
+                   : p.fp32_components + std::ceil(p.fp16_components / fp16_pack);
+      },
+      &peak);
+  if (at) *at = point;
+  return peak;
 }
 
 PipeCycles BlockCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
@@ -148,18 +174,8 @@ GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const Tie
                               (stage.alu.is_vector() ? stage.alu.vector_width.value : 1.0);
   score.balance_point = simple_issue / Positive(stage.texture.bilinear_per_cycle.value);
 
-  // Registers: vec4-granular files count live values (FP16 packed per the
-  // model); scalar files count live 32-bit components.
-  const RegisterPressure& pressure = analysis.register_pressure();
-  const double fp16_pack = Positive(stage.registers.fp16_per_register.value);
-  double peak = 0;
-  const LivePoint* at = pressure.Peak(
-      [&](const LivePoint& p) {
-        return stage.registers.vec4_granularity
-                   ? p.vec4_fp32 + std::ceil(p.vec4_fp16 / fp16_pack)
-                   : p.fp32_components + std::ceil(p.fp16_components / fp16_pack);
-      },
-      &peak);
+  const LivePoint* at = nullptr;
+  const double peak = RegisterPeak(analysis, stage, &at);
   score.registers = peak;
   if (at) score.register_peak_line = at->line;
   score.register_file = stage.registers.file_per_thread.value;

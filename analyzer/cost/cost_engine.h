@@ -65,9 +65,14 @@ double SimpleCycles(const AluByPrecision& alu, const StageModel& stage);
 double ComplexCycles(const AluByPrecision& alu, const StageModel& stage);
 double FetchCycles(const TextureFetch& fetch, const StageModel& stage);
 // ALU-pipe cycles per core of the issue slots a block takes beside its ALU
-// work: the model's per-shader slots (entry block) and each fetch's slots in
-// the ALU stream; part of BlockCycles' alu_simple.
+// work: the model's per-shader slots and spill code (entry block) and each
+// fetch's slots in the ALU stream; part of BlockCycles' alu_simple.
 double IssueSlotCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage);
+// The register peak in the model's units (vec4 or scalar registers, FP16
+// packed per registers.fp16_per_register); `at`, when given, is set to the
+// program point of the peak (null when the shader has none).
+double RegisterPeak(ShaderAnalysis& analysis, const StageModel& stage,
+                    const LivePoint** at = nullptr);
 
 GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const TierBudget& budget);
 

@@ -208,6 +208,8 @@ StageModel ReadStage(const json& j) {
     stage.registers.occupancy_steps.push_back(
         {step.at("max_registers").get<int>(), step.at("threads").get<int>()});
   stage.registers.spill = registers.value("spill", "memory");
+  stage.registers.spill_slots_per_register =
+      ReadOptionalSlots(registers, "spill_slots_per_register");
   return stage;
 }
 

@@ -77,6 +77,9 @@ struct StageModel {
     std::vector<OccupancyStep> occupancy_steps;
     Sourced occupancy_source;  // value unused; source/confidence of the steps
     std::string spill;
+    // Issue slots per thread the spill code costs per register of the peak
+    // above file_per_thread (stores and reloads); 0 when the file has none.
+    Sourced spill_slots_per_register;
   } registers;
 };
 

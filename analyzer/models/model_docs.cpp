@@ -216,6 +216,9 @@ std::vector<Row> StageRows(const StageModel& stage) {
   rows.push_back(SourcedRow("full_occupancy", "registers.full_occupancy", regs.full_occupancy));
   rows.push_back(
       SourcedRow("fp16_per_register", "registers.fp16_per_register", regs.fp16_per_register));
+  if (regs.spill_slots_per_register.value > 0)
+    rows.push_back(SourcedRow("spill_slots_per_register", "registers.spill_slots_per_register",
+                              regs.spill_slots_per_register));
   return rows;
 }
 

@@ -156,6 +156,28 @@ TEST(CostEngine, BundledPerShaderSlotsMakeACopyShaderCostSomething) {
   EXPECT_GT(charging, 0u);
 }
 
+// Spill code: each register of the peak above the file costs the model's
+// spill slots once per run (lima: a store and a reload); a shader within the
+// file pays none.
+TEST(CostEngine, RegistersAboveTheFileCostSpillSlots) {
+  auto input = AnalyzeOk(kShader);
+  GpuModel model = MakeModel(AluOrganisation::kVec4);
+  model.fragment.registers.spill_slots_per_register = S(2);
+  model.fragment.alu.lanes_per_core = S(4);
+  const GpuScore within = ScoreOnModel(*input.analysis, model, Budget());
+  ASSERT_FALSE(within.spills);
+  model.fragment.registers.spill_slots_per_register = S(0);
+  EXPECT_DOUBLE_EQ(ScoreOnModel(*input.analysis, model, Budget()).longest.alu, within.longest.alu);
+
+  model.fragment.registers.file_per_thread = S(within.registers - 1);
+  const double unspilled = ScoreOnModel(*input.analysis, model, Budget()).longest.alu_simple;
+  model.fragment.registers.spill_slots_per_register = S(2);
+  const GpuScore spilled = ScoreOnModel(*input.analysis, model, Budget());
+  EXPECT_TRUE(spilled.spills);
+  EXPECT_DOUBLE_EQ(spilled.longest.alu_simple, unspilled + 2.0 * 1 / 4);
+  EXPECT_DOUBLE_EQ(spilled.shortest.alu_simple - unspilled, spilled.longest.alu_simple - unspilled);
+}
+
 TEST(CostEngine, UnfusedPipePaysForTheAdd) {
   auto input = AnalyzeOk(
       "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\nuniform vec4 a;\n"
