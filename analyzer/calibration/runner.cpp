@@ -301,7 +301,12 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
     input.stage = row.stage;
     if (reference->format == ReferenceFormat::kShaderDbCsv && !row.variant.empty()) {
       std::istringstream words(row.variant);
-      for (std::string w; words >> w;) input.compile.defines.push_back({w, ""});
+      // NAME=VALUE as run.py writes a variant's -D list; NAME alone defines it empty.
+      for (std::string w; words >> w;) {
+        const size_t eq = w.find('=');
+        input.compile.defines.push_back(
+            {w.substr(0, eq), eq == std::string::npos ? "" : w.substr(eq + 1)});
+      }
     }
     analyzed[key] = std::make_unique<AnalyzedInput>(AnalyzeInput(row.path, input));
     ++done;

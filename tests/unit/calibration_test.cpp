@@ -421,6 +421,24 @@ TEST(CalibrationRun, BaselineAndCheckOnReferenceAreReportedApart) {
   EXPECT_EQ(CalibrationJson(*report)["groups"][0]["shaders"]["apart"], 2);
 }
 
+// A row's variant is the -D list the compiler was given (run.py writes
+// NAME=VALUE): each variant compiles with its values, as the reference did.
+TEST(CalibrationRun, VariantDefinesCarryTheirValues) {
+  CalibrateOptions options;
+  options.reference = DataDir() + "/variants_small.csv";
+  options.gpu = "adreno-3x0";
+  options.holdout = "none";
+  auto report = Calibrate(options);
+  ASSERT_TRUE(report) << report.error();
+  std::map<std::string, double> ops;
+  for (const ShaderResult& s : report->shaders) {
+    EXPECT_TRUE(s.error.empty()) << s.variant << ": " << s.error;
+    ops[s.variant] = s.op_count;
+  }
+  ASSERT_EQ(ops.size(), 2u);
+  EXPECT_EQ(ops["N=8"] - ops["N=2"], 6 * 4);  // six more vec4 multiply-adds
+}
+
 TEST(CalibrationRun, CheckOnReferenceWithoutTheTargetNamesItsFile) {
   CalibrateOptions options;
   options.reference = DataDir() + "/stats_small.csv";
