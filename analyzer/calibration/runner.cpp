@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
@@ -299,6 +300,10 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
     if (analyzed.count(key)) continue;
     InputOptions input;
     input.stage = row.stage;
+    // `#include <x.glsl>` searches only -I folders; a reference row has none,
+    // and the oracle's runner (bench/reference-compilers/run.py) compiled the
+    // corpus with the shader's own folder there (gltf-sample-viewer).
+    input.compile.include_dirs.push_back(std::filesystem::path(row.path).parent_path().string());
     if (reference->format == ReferenceFormat::kShaderDbCsv && !row.variant.empty()) {
       std::istringstream words(row.variant);
       // NAME=VALUE as run.py writes a variant's -D list; NAME alone defines it empty.
