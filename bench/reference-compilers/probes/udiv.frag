@@ -1,0 +1,6 @@
+#version 300 es
+precision highp float;
+precision highp int;
+flat in uvec4 v;
+out vec4 o;
+void main() { o = vec4(float((v.x * v.y) / v.z)); }
