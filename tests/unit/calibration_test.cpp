@@ -423,7 +423,9 @@ TEST(CalibrationRun, BaselineAndCheckOnReferenceAreReportedApart) {
 
 // A row's variant is the -D list the compiler was given (run.py writes
 // NAME=VALUE): each variant compiles with its values, as the reference did.
-TEST(CalibrationRun, VariantDefinesCarryTheirValues) {
+// And `#include <x.glsl>` finds files next to the shader, as run.py's -I gave
+// them to the compiler.
+TEST(CalibrationRun, VariantDefinesCarryTheirValuesAndIncludesResolveBesideTheShader) {
   CalibrateOptions options;
   options.reference = DataDir() + "/variants_small.csv";
   options.gpu = "adreno-3x0";
@@ -432,11 +434,13 @@ TEST(CalibrationRun, VariantDefinesCarryTheirValues) {
   ASSERT_TRUE(report) << report.error();
   std::map<std::string, double> ops;
   for (const ShaderResult& s : report->shaders) {
-    EXPECT_TRUE(s.error.empty()) << s.variant << ": " << s.error;
-    ops[s.variant] = s.op_count;
+    EXPECT_TRUE(s.error.empty()) << s.shader << " " << s.variant << ": " << s.error;
+    ops[s.shader + " " + s.variant] = s.op_count;
   }
-  ASSERT_EQ(ops.size(), 2u);
-  EXPECT_EQ(ops["N=8"] - ops["N=2"], 6 * 4);  // six more vec4 multiply-adds
+  ASSERT_EQ(ops.size(), 3u);
+  // Six more vec4 multiply-adds.
+  EXPECT_EQ(ops["shaders/mad_n.frag N=8"] - ops["shaders/mad_n.frag N=2"], 6 * 4);
+  EXPECT_EQ(ops["shaders/include_folder.frag "], 2 * 4);  // the included Mad() twice
 }
 
 TEST(CalibrationRun, CheckOnReferenceWithoutTheTargetNamesItsFile) {
