@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
@@ -295,9 +296,18 @@ Result<CalibrationReport> Calibrate(const CalibrateOptions& options) {
     if (analyzed.count(key)) continue;
     InputOptions input;
     input.stage = row.stage;
+    // `#include <x.glsl>` searches only -I folders; a reference row has none,
+    // and the oracle's runner (bench/reference-compilers/run.py) compiled the
+    // corpus with the shader's own folder there (gltf-sample-viewer).
+    input.compile.include_dirs.push_back(std::filesystem::path(row.path).parent_path().string());
     if (reference->format == ReferenceFormat::kShaderDbCsv && !row.variant.empty()) {
       std::istringstream words(row.variant);
-      for (std::string w; words >> w;) input.compile.defines.push_back({w, ""});
+      // NAME=VALUE as run.py writes a variant's -D list; NAME alone defines it empty.
+      for (std::string w; words >> w;) {
+        const size_t eq = w.find('=');
+        input.compile.defines.push_back(
+            {w.substr(0, eq), eq == std::string::npos ? "" : w.substr(eq + 1)});
+      }
     }
     analyzed[key] = std::make_unique<AnalyzedInput>(AnalyzeInput(row.path, input));
     ++done;

@@ -124,18 +124,8 @@ GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const Tie
                               (stage.alu.is_vector() ? stage.alu.vector_width.value : 1.0);
   score.balance_point = simple_issue / Positive(stage.texture.bilinear_per_cycle.value);
 
-  // Registers: vec4-granular files count live values (FP16 packed per the
-  // model); scalar files count live 32-bit components.
-  const RegisterPressure& pressure = analysis.register_pressure();
-  const double fp16_pack = Positive(stage.registers.fp16_per_register.value);
-  double peak = 0;
-  const LivePoint* at = pressure.Peak(
-      [&](const LivePoint& p) {
-        return stage.registers.vec4_granularity
-                   ? p.vec4_fp32 + std::ceil(p.vec4_fp16 / fp16_pack)
-                   : p.fp32_components + std::ceil(p.fp16_components / fp16_pack);
-      },
-      &peak);
+  const LivePoint* at = nullptr;
+  const double peak = RegisterPeak(analysis, stage, &at);
   score.registers = peak;
   if (at) score.register_peak_line = at->line;
   score.register_file = stage.registers.file_per_thread.value;

@@ -1,6 +1,7 @@
 #include "cost/instructions.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tierlint {
 namespace {
@@ -67,11 +68,37 @@ double ComplexInstructions(const AluByPrecision& alu, const StageModel& stage) {
   return issued / Positive(stage.alu.complex_per_cycle.value);
 }
 
+double RegisterPeak(ShaderAnalysis& analysis, const StageModel& stage, const LivePoint** at) {
+  // vec4-granular files count live values (FP16 packed per the model); scalar
+  // files count live 32-bit components.
+  const RegisterPressure& pressure = analysis.register_pressure();
+  const double fp16_pack = Positive(stage.registers.fp16_per_register.value);
+  double peak = 0;
+  const LivePoint* point = pressure.Peak(
+      [&](const LivePoint& p) {
+        return stage.registers.vec4_granularity
+                   ? p.vec4_fp32 + std::ceil(p.vec4_fp16 / fp16_pack)
+                   : p.fp32_components + std::ceil(p.fp16_components / fp16_pack);
+      },
+      &peak);
+  if (at) *at = point;
+  return peak;
+}
+
 double IssueSlots(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
   const BlockWork& work = analysis.op_counts().blocks()[block];
   // The first block of a SPIR-V function is its entry: every run passes it
-  // once, so the per-shader slots are charged there (and so to every path).
-  const double fixed = block == 0 ? stage.alu.per_shader_slots.value : 0;
+  // once, so the per-shader slots are charged there (and so to every path),
+  // and so is the spill code of the registers above the file (it stores and
+  // reloads around the peak, on whichever path reaches it).
+  double fixed = 0;
+  if (block == 0) {
+    fixed = stage.alu.per_shader_slots.value;
+    const double per_spill = stage.registers.spill_slots_per_register.value;
+    if (per_spill > 0)
+      fixed += per_spill *
+               std::max(0.0, RegisterPeak(analysis, stage) - stage.registers.file_per_thread.value);
+  }
   return fixed + static_cast<double>(work.fetches.size()) * stage.texture.alu_slots_per_fetch.value;
 }
 

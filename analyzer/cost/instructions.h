@@ -32,8 +32,13 @@ double ComplexInstructions(const AluByPrecision& alu, const StageModel& stage);
 // The complex (SFU) ops one thread issues for `alu`: scalar transcendental ops
 // without those of dead components where the compiler drops them (ir3 `cat4`).
 double ComplexOps(const AluByPrecision& alu, const StageModel& stage);
-// Issue slots of a block beside its arithmetic: the per-shader slots (entry
-// block) and each fetch's slots in the ALU stream.
+// The register peak in the model's units (vec4 or scalar registers, FP16
+// packed per registers.fp16_per_register); `at`, when given, is set to the
+// program point of the peak (null when the shader has none).
+double RegisterPeak(ShaderAnalysis& analysis, const StageModel& stage,
+                    const LivePoint** at = nullptr);
+// Issue slots of a block beside its arithmetic: the per-shader slots and the
+// spill code (entry block) and each fetch's slots in the ALU stream.
 double IssueSlots(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage);
 AluIssue BlockAluIssue(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage);
 

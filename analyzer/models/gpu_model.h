@@ -84,6 +84,9 @@ struct StageModel {
     std::vector<OccupancyStep> occupancy_steps;
     Sourced occupancy_source;  // value unused; source/confidence of the steps
     std::string spill;
+    // Issue slots per thread the spill code costs per register of the peak
+    // above file_per_thread (stores and reloads); 0 when the file has none.
+    Sourced spill_slots_per_register;
   } registers;
   // What gpus[].instructions and gpus[].registers.peak count on this GPU
   // ("instructions" in the model file; estimated issue slots when absent).

@@ -4,6 +4,7 @@
 // are the paired differences, and the page is deterministic and script-safe.
 #include "reports/html_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -150,12 +151,17 @@ TEST_F(HtmlReportTest, HeatMapLinesAddUpToTheTotals) {
       EXPECT_NEAR(alu, total["alu"].get<double>(), tolerance) << where;
       EXPECT_NEAR(tex, total["tex"].get<double>(), tolerance) << where;
       // Every bundled shader has line information: what no line takes is the
-      // model's per-shader issue slots (none on most models), and every fetch
-      // is on a line.
+      // model's per-shader issue slots and spill code (none on most models),
+      // and every fetch is on a line.
       const GpuModel* model = Models().Find(inputs[k]["gpus"][m]["id"].get<std::string>());
       ASSERT_NE(model, nullptr);
       const StageModel& stage = model->stage(*ParseStage(inputs[k]["stage"].get<std::string>()));
-      const double fixed = stage.alu.per_shader_slots.value / stage.alu.lanes_per_core.value;
+      const Json& registers = inputs[k]["gpus"][m]["registers"];
+      const double spilled =
+          std::max(0.0, registers["peak"].get<double>() - registers["file"].get<double>());
+      const double fixed = (stage.alu.per_shader_slots.value +
+                            stage.registers.spill_slots_per_register.value * spilled) /
+                           stage.alu.lanes_per_core.value;
       EXPECT_LE(heat["unattributed"]["alu"].get<double>(), fixed + 1e-3) << where;
       if (fixed == 0) EXPECT_NEAR(heat["unattributed"]["alu"].get<double>(), 0, 1e-9) << where;
       EXPECT_NEAR(heat["unattributed"]["tex"].get<double>(), 0, 1e-9) << where;
