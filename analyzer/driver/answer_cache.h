@@ -7,7 +7,9 @@
 // JSON report of 100 files took ~90 ms of CPU to rebuild from the per-file
 // entries). The per-file cache (driver/cache.h) still serves a run in which
 // some files changed. Entries list the included files with their hashes: a
-// changed include is a miss.
+// changed include is a miss. One answer is kept per run and rendering (the
+// slot of driver/run.h's AnswerKey): a run over edited inputs replaces it, so
+// a CI cache grows with the files, not with the commits.
 #pragma once
 
 #include <optional>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "driver/cache.h"
+#include "driver/run.h"
 
 namespace tierlint {
 
@@ -34,10 +37,11 @@ class AnswerCache {
 
   // `rendering` names everything the output depends on beyond the run: the
   // command, the format and its options (colour, SARIF root, fail-on...).
-  // Nullopt when there is no entry, it is corrupt, or an included file changed.
-  std::optional<Answer> Load(const std::string& answer_key, const std::string& rendering) const;
-  void Store(const std::string& answer_key, const std::string& rendering,
-             const Answer& answer) const;
+  // Nullopt when there is no entry, it is corrupt, it is the answer for other
+  // input bytes (key.digest), or an included file changed.
+  std::optional<Answer> Load(const AnswerKey& key, const std::string& rendering) const;
+  // Replaces the slot's answer, whatever inputs it was for.
+  void Store(const AnswerKey& key, const std::string& rendering, const Answer& answer) const;
 
  private:
   ResultCache cache_;

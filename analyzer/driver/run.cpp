@@ -174,19 +174,24 @@ std::string FileKey(const std::string& fingerprint, const std::string& config_te
                  "\n" + bytes);
 }
 
-// The key of a whole run's answer, from its inputs' keys in order.
-std::string AnswerKeyOf(const std::string& fingerprint, const std::vector<size_t>& work,
-                        const std::vector<std::string>& file_keys, const RunOptions& options) {
-  std::string text = "answer\n" + fingerprint + "\nshard " + std::to_string(options.shard_index) +
-                     "/" + std::to_string(options.shard_count) + "\n";
-  for (size_t i : work) text += file_keys[i] + "\n";
-  return HashHex(text);
+// The key of a whole run's answer, from its inputs' paths and keys in order.
+AnswerKey AnswerKeyOf(const std::string& fingerprint, const std::vector<size_t>& work,
+                      const std::vector<std::string>& files,
+                      const std::vector<std::string>& file_keys, const RunOptions& options) {
+  std::string run = "answer\n" + fingerprint + "\nshard " + std::to_string(options.shard_index) +
+                    "/" + std::to_string(options.shard_count) + "\n";
+  std::string inputs;
+  for (size_t i : work) {
+    run += files[i] + "\n";
+    inputs += file_keys[i] + "\n";
+  }
+  return {HashHex(run), HashHex(run + inputs)};
 }
 
 }  // namespace
 
-std::optional<std::string> RunAnswerKey(const RunOptions& options, const ModelSet& models,
-                                        const std::vector<const GpuModel*>& selected) {
+std::optional<AnswerKey> RunAnswerKey(const RunOptions& options, const ModelSet& models,
+                                      const std::vector<const GpuModel*>& selected) {
   if (options.cache_dir.empty() || !options.inputs) return std::nullopt;
   const ResolvedInputs& resolved = *options.inputs;
   // What the run says of itself (a missing path, a bad config) is not keyed.
@@ -205,7 +210,7 @@ std::optional<std::string> RunAnswerKey(const RunOptions& options, const ModelSe
         FileKey(fingerprint, keyed.config_text[i], resolved.files[i], i, bytes.value_or(""));
   });
   if (!all_read) return std::nullopt;
-  return AnswerKeyOf(fingerprint, keyed.work, file_keys, options);
+  return AnswerKeyOf(fingerprint, keyed.work, resolved.files, file_keys, options);
 }
 
 RunResult Run(const RunOptions& options, const ModelSet& models,
@@ -357,7 +362,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
       std::all_of(work.begin(), work.end(), [&](size_t i) { return readable[i]; });
   if (cache.enabled() && all_read && !any_faulted && resolved.diagnostics.empty() &&
       resolved.config_errors.empty() && options.baseline_file.empty())
-    result.answer_key = AnswerKeyOf(fingerprint, work, keys, options);
+    result.answer_key = AnswerKeyOf(fingerprint, work, files, keys, options);
   for (size_t i : work) {
     FileResult& r = results[i];
     result.bad_input |= r.bad_input;

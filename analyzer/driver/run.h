@@ -19,6 +19,15 @@
 
 namespace tierlint {
 
+// Where a run's whole answer is cached, and what it must match: `slot` names
+// the run (build, models, options, configs, the input paths), `digest` also
+// has every input's bytes. One answer per slot is kept, so an edited tree
+// replaces its last answer instead of adding one.
+struct AnswerKey {
+  std::string slot;
+  std::string digest;
+};
+
 // The input files of a run, each with the config that applies to it: the
 // folders walked and the configs found once, for choosing the GPUs and for
 // the run itself.
@@ -73,7 +82,7 @@ struct RunResult {  // NOLINT(bugprone-exception-escape)
   // The key under which the output rendered from this run may be cached
   // (driver/answer_cache.h): set when a cache is in use and every input's
   // result is cacheable (read, no crash or time-out, no run diagnostics).
-  std::optional<std::string> answer_key;
+  std::optional<AnswerKey> answer_key;
   std::vector<std::pair<std::string, std::string>> included;  // path, content hash
 };
 
@@ -84,7 +93,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
 // alone (options.inputs resolved, as driver/run_plan.h does); nullopt when it
 // would give none. Equal keys mean equal reports: same build, models,
 // options, configs and input bytes (included files are checked apart).
-std::optional<std::string> RunAnswerKey(const RunOptions& options, const ModelSet& models,
-                                        const std::vector<const GpuModel*>& selected);
+std::optional<AnswerKey> RunAnswerKey(const RunOptions& options, const ModelSet& models,
+                                      const std::vector<const GpuModel*>& selected);
 
 }  // namespace tierlint

@@ -52,7 +52,7 @@ Result<std::unique_ptr<RunPlan>> PlanRun(const RunRequest& request);
 
 // RunPlan's run.
 inline RunResult Run(const RunPlan& plan) { return Run(plan.options, plan.models, plan.selected); }
-inline std::optional<std::string> RunAnswerKey(const RunPlan& plan) {
+inline std::optional<AnswerKey> RunAnswerKey(const RunPlan& plan) {
   return RunAnswerKey(plan.options, plan.models, plan.selected);
 }
 

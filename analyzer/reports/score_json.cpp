@@ -19,18 +19,28 @@ namespace {
 // a report holds one table per model and variant); lines of another file than
 // the input's own carry its name as a fifth column.
 Json LineCostsToJson(const ModelLineCosts& costs, const std::string& main_file) {
+  // Built in place and moved: a report holds thousands of these tables, and
+  // copying each (an initializer list copies its elements) cost more than
+  // computing it.
   Json rows = Json::array();
+  rows.get_ref<Json::array_t&>().reserve(costs.lines.size());
   for (const ModelLineCost& l : costs.lines) {
-    Json row = {l.line, Number(l.instructions), Number(l.alu), Number(l.tex)};
-    if (!l.file.empty() && l.file != main_file) row.push_back(l.file);
-    rows.push_back(row);
+    Json& row = rows.emplace_back(Json::array());
+    Json::array_t& cells = row.get_ref<Json::array_t&>();
+    cells.reserve(5);
+    cells.emplace_back(l.line);
+    cells.emplace_back(Number(l.instructions));
+    cells.emplace_back(Number(l.alu));
+    cells.emplace_back(Number(l.tex));
+    if (!l.file.empty() && l.file != main_file) cells.emplace_back(l.file);
   }
-  return Json{{"columns", {"line", "instructions", "alu", "tex"}},
-              {"rows", rows},
-              {"unattributed",
-               {{"instructions", Number(costs.unattributed_instructions)},
-                {"alu", Number(costs.unattributed_alu)},
-                {"tex", Number(costs.unattributed_tex)}}}};
+  Json out = Json::object();
+  out["columns"] = {"line", "instructions", "alu", "tex"};
+  out["rows"] = std::move(rows);
+  out["unattributed"] = {{"instructions", Number(costs.unattributed_instructions)},
+                         {"alu", Number(costs.unattributed_alu)},
+                         {"tex", Number(costs.unattributed_tex)}};
+  return out;
 }
 
 }  // namespace

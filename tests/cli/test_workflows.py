@@ -119,6 +119,22 @@ edited = run("lint", ans_dir, "--format", "json", "--cache-dir", cache_a)
 check(edited[1] != clean_cold[1], "an edited input is a new answer")
 check(edited == run("lint", ans_dir, "--format", "json", "--no-cache"), "and it is what an uncached run says")
 
+
+def cache_files(folder):
+    return sorted(os.path.join(d, f) for d, _, fs in os.walk(folder) for f in fs)
+
+
+before_edits = cache_files(cache_a)
+with open(slow) as f:
+    edited_text = f.read()
+for k in (3, 4):
+    write(slow, edited_text.replace("exp2(v.w)", f"exp2(v.w * {k}.0)"))
+    run("lint", ans_dir, "--format", "json", "--cache-dir", cache_a)
+after_edits = cache_files(cache_a)
+check(len(after_edits) == len(before_edits) + 2,
+      f"an edit adds the edited file's entry and replaces the answer, never adds one: "
+      f"{len(before_edits)} -> {len(after_edits)} files")
+
 # An include change invalidates a cached entry.
 inc_dir = os.path.join(tmp, "inc")
 write(os.path.join(inc_dir, "lib.glsl"), "float k() { return 1.0; }\n")
