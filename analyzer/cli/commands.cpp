@@ -66,8 +66,14 @@ std::optional<SarifOptions> SarifOptionsFor(const std::string& root, const std::
   return options;
 }
 
+std::string DiagnosticsText(const std::vector<Diagnostic>& diagnostics) {
+  std::string text;
+  for (const Diagnostic& d : diagnostics) text += FormatDiagnostic(d) + "\n";
+  return text;
+}
+
 void PrintDiagnostics(const std::vector<Diagnostic>& diagnostics) {
-  for (const Diagnostic& d : diagnostics) std::cerr << FormatDiagnostic(d) << "\n";
+  std::cerr << DiagnosticsText(diagnostics);
 }
 
 // A progress bar on stderr, shown only once the work has taken a second.
@@ -177,27 +183,29 @@ struct CommandRun {
 };
 bool g_time_stages = false;  // a run asked for --time-stages
 
-std::optional<CommandRun> PlanAndRun(const CommonArgs& args, bool lint) {
+// The plan of a command's run, its warnings printed; null (after printing
+// why) when the request cannot run.
+std::unique_ptr<RunPlan> PlanFor(const CommonArgs& args, bool lint) {
   g_time_stages |= args.time_stages;
   RunRequest request;
-  if (!ToRequest(args, lint, &request)) return std::nullopt;
+  if (!ToRequest(args, lint, &request)) return nullptr;
   auto plan = PlanRun(request);
   if (!plan) {
     std::cerr << plan.error() << "\n";
-    return std::nullopt;
+    return nullptr;
   }
   for (const std::string& warning : (*plan)->warnings) std::cerr << warning << "\n";
-  CommandRun run{std::move(plan.value()), {}};
+  return std::move(plan.value());
+}
+
+std::optional<CommandRun> PlanAndRun(const CommonArgs& args, bool lint) {
+  std::unique_ptr<RunPlan> plan = PlanFor(args, lint);
+  if (!plan) return std::nullopt;
+  CommandRun run{std::move(plan), {}};
   run.result = Run(*run.plan);
   PrintDiagnostics(run.result.diagnostics);
   if (run.result.baseline_failed) return std::nullopt;
   return run;
-}
-
-std::string DiagnosticsText(const std::vector<Diagnostic>& diagnostics) {
-  std::string text;
-  for (const Diagnostic& d : diagnostics) text += FormatDiagnostic(d) + "\n";
-  return text;
 }
 
 // What a command renders from its run: the text to write and the exit status.
@@ -207,28 +215,21 @@ struct Rendered {
 };
 using Renderer = std::function<Rendered(RunResult&, const RunPlan&)>;
 
-// PlanAndRun, the rendering and the writing of an `analyze` or `lint`, with
+// The plan, the run, the rendering and the writing of an `analyze` or `lint`, with
 // the whole answer cached (driver/answer_cache.h): a re-run of unchanged
 // inputs with the same options writes and prints what the last one did, its
 // exit status too, without analyzing or rendering anything. `rendering` names
 // what the output depends on beyond the run (format, colour, SARIF root...).
 int RunAnswered(const CommonArgs& args, bool lint, const std::string& rendering,
                 const std::string& output, const Renderer& render) {
-  g_time_stages |= args.time_stages;
-  RunRequest request;
-  if (!ToRequest(args, lint, &request)) return kExitBadInput;
-  auto plan = PlanRun(request);
-  if (!plan) {
-    std::cerr << plan.error() << "\n";
-    return kExitBadInput;
-  }
-  for (const std::string& warning : (*plan)->warnings) std::cerr << warning << "\n";
+  const std::unique_ptr<RunPlan> plan = PlanFor(args, lint);
+  if (!plan) return kExitBadInput;
   // Relative paths in the report (and SARIF's URIs) are read from here.
   std::error_code ec;
   const std::string where = rendering + "\ncwd " + std::filesystem::current_path(ec).string();
-  const AnswerCache answers((*plan)->options.cache_dir);
+  const AnswerCache answers(plan->options.cache_dir);
   if (answers.enabled()) {
-    if (const auto key = RunAnswerKey(**plan)) {
+    if (const auto key = RunAnswerKey(*plan)) {
       std::optional<Answer> hit;
       {
         const StageTimer timer(RunStage::kCacheLoad);
@@ -242,12 +243,12 @@ int RunAnswered(const CommonArgs& args, bool lint, const std::string& rendering,
       }
     }
   }
-  RunResult result = Run(**plan);
+  RunResult result = Run(*plan);
   const std::string diagnostics = DiagnosticsText(result.diagnostics);
   std::cerr << diagnostics;
   if (result.baseline_failed) return kExitBadInput;
   std::optional<StageTimer> output_timer(RunStage::kOutput);
-  const Rendered rendered = render(result, **plan);
+  const Rendered rendered = render(result, *plan);
   if (!WriteOutput(output, rendered.text)) return kExitBadInput;
   output_timer.reset();
   if (result.answer_key) {

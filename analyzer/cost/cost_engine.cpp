@@ -10,6 +10,30 @@ namespace {
 
 double Positive(double v) { return v > 0 ? v : 1.0; }
 
+// A block's arithmetic issue per thread and its cycles per core, from one
+// BlockAluIssue (the cycles' ALU part is the issue over the threads per clock).
+struct BlockCost {
+  AluIssue issue;
+  PipeCycles cycles;
+};
+
+BlockCost CostOfBlock(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
+  const BlockWork& work = analysis.op_counts().blocks()[block];
+  BlockCost out;
+  out.issue = BlockAluIssue(analysis, block, stage);
+  // The arithmetic pipe's cycles are the thread's instructions over the threads
+  // the core issues per clock; the texture and varying units have throughputs
+  // of their own.
+  const double threads = ThreadsPerClock(stage);
+  PipeCycles& c = out.cycles;
+  c.alu_simple = out.issue.simple / threads;
+  c.alu_complex = out.issue.complex / threads;
+  c.alu = out.issue.alu / threads;
+  for (uint32_t f : work.fetches) c.tex += FetchCycles(analysis.op_counts().fetches()[f], stage);
+  c.varying = work.varying_components / Positive(stage.varyings.components_per_cycle.value);
+  return out;
+}
+
 }  // namespace
 
 double SimpleCycles(const AluByPrecision& alu, const StageModel& stage) {
@@ -33,19 +57,7 @@ double FetchCycles(const TextureFetch& fetch, const StageModel& stage) {
 }
 
 PipeCycles BlockCycles(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {
-  const BlockWork& work = analysis.op_counts().blocks()[block];
-  // The arithmetic pipe's cycles are the thread's instructions over the threads
-  // the core issues per clock; the texture and varying units have throughputs
-  // of their own.
-  const AluIssue issue = BlockAluIssue(analysis, block, stage);
-  const double threads = ThreadsPerClock(stage);
-  PipeCycles c;
-  c.alu_simple = issue.simple / threads;
-  c.alu_complex = issue.complex / threads;
-  c.alu = issue.alu / threads;
-  for (uint32_t f : work.fetches) c.tex += FetchCycles(analysis.op_counts().fetches()[f], stage);
-  c.varying = work.varying_components / Positive(stage.varyings.components_per_cycle.value);
-  return c;
+  return CostOfBlock(analysis, block, stage).cycles;
 }
 
 double StaticInstructions(ShaderAnalysis& analysis, const StageModel& stage) {
@@ -53,8 +65,9 @@ double StaticInstructions(ShaderAnalysis& analysis, const StageModel& stage) {
   PipeCycles per_thread;
   per_thread.overlap = stage.pipe_overlap.value;
   for (uint32_t b = 0; b < analysis.control_flow().block_count(); ++b) {
-    const PipeCycles c = BlockCycles(analysis, b, stage);
-    per_thread.alu += BlockAluIssue(analysis, b, stage).alu;
+    const BlockCost cost = CostOfBlock(analysis, b, stage);
+    const PipeCycles& c = cost.cycles;
+    per_thread.alu += cost.issue.alu;
     per_thread.tex += c.tex * threads;
     per_thread.varying += c.varying * threads;
   }
@@ -71,8 +84,9 @@ GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const Tie
   std::vector<PipeCycles> blocks(n);
   std::vector<double> weights(n), alu_issue(n);
   for (uint32_t b = 0; b < n; ++b) {
-    alu_issue[b] = BlockAluIssue(analysis, b, stage).alu;
-    blocks[b] = BlockCycles(analysis, b, stage);
+    const BlockCost cost = CostOfBlock(analysis, b, stage);
+    alu_issue[b] = cost.issue.alu;
+    blocks[b] = cost.cycles;
     weights[b] = blocks[b].alu + blocks[b].tex + blocks[b].varying;
   }
   auto sum = [&](const std::vector<double>& multiplicity) {

@@ -1,6 +1,5 @@
 #include "driver/answer_cache.h"
 
-#include "core/file_io.h"
 #include "core/hash.h"
 
 namespace tierlint {
@@ -29,13 +28,10 @@ std::optional<Answer> AnswerCache::Load(const AnswerKey& key, const std::string&
     Answer answer;
     answer.diagnostics = meta.at("diagnostics").get<std::string>();
     answer.exit_status = meta.at("exit_status").get<int>();
-    for (const Json& include : meta.at("included")) {
-      const std::string path = include.at(0).get<std::string>();
-      const std::string hash = include.at(1).get<std::string>();
-      const std::optional<std::string> now = ReadFile(path);
-      if (!now || HashHex(*now) != hash) return std::nullopt;
-      answer.included.emplace_back(path, hash);
-    }
+    for (const Json& include : meta.at("included"))
+      answer.included.emplace_back(include.at(0).get<std::string>(),
+                                   include.at(1).get<std::string>());
+    if (!IncludesUnchanged(answer.included)) return std::nullopt;
     entry->erase(0, newline + 1 + meta_size);
     answer.output = std::move(*entry);
     return answer;

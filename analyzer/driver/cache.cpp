@@ -4,6 +4,7 @@
 #include <link.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
@@ -31,6 +32,13 @@ std::string ResultCache::DefaultDir() {
   if (const char* home = std::getenv("HOME"); home && *home)
     return (fs::path(home) / ".cache" / "tierlint").string();
   return {};
+}
+
+bool IncludesUnchanged(const std::vector<std::pair<std::string, std::string>>& included) {
+  return std::all_of(included.begin(), included.end(), [](const auto& include) {
+    const std::optional<std::string> now = ReadFile(include.first);
+    return now && HashHex(*now) == include.second;
+  });
 }
 
 std::string ResultCache::PathFor(const std::string& key) const {

@@ -8,6 +8,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/json.h"
 
@@ -32,6 +34,10 @@ class ResultCache {
   std::string PathFor(const std::string& key) const;
   std::string dir_;
 };
+
+// True when each included file (path, content hash as HashHex gives it) still
+// has that content: a cached result or answer that lists them is still valid.
+bool IncludesUnchanged(const std::vector<std::pair<std::string, std::string>>& included);
 
 // The linker's build ID of this executable (a hash of everything linked in), so
 // a rebuilt tierlint never serves results an older build cached.

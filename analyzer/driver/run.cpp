@@ -286,12 +286,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
         try {
           FileResult r = FileResultFromJson(*cached);
           // An included file that changed invalidates the entry.
-          bool fresh = true;
-          for (const auto& [path, hash] : r.included) {
-            const std::optional<std::string> now = ReadFile(path);
-            if (!now || HashHex(*now) != hash) fresh = false;
-          }
-          if (fresh) {
+          if (IncludesUnchanged(r.included)) {
             results[i] = std::move(r);
             finished(i);
             return;
