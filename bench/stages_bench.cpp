@@ -5,10 +5,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/json.h"
 #include "cost/cost_engine.h"
 #include "driver/inputs.h"
 #include "ir/spirv_reader.h"
 #include "models/gpu_model.h"
+#include "reports/profile_json.h"
+#include "reports/score_json.h"
 
 namespace tierlint {
 namespace {
@@ -56,6 +59,33 @@ void BM_Score(benchmark::State& state) {
   state.SetLabel(count == 1 ? "one model" : "all models");
 }
 BENCHMARK(BM_Score)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+
+// A report's bulk: one input's profile and its scores on every model (the
+// per-line tables included), written as analyze --format json writes it
+// (Arg 1) or as nlohmann's dump(2) would (Arg 0).
+void BM_WriteReport(benchmark::State& state) {
+  const std::string source = ReadShader("brdf/proposed.frag");
+  auto input = AnalyzeSource(kPath, source, Stage::kFragment, SourceKind::kGlsl, {});
+  auto models = LoadModels();
+  Json entry;
+  entry["profile"] = ProfileToJson(*input.analysis);
+  Json gpus = Json::array();
+  for (const GpuModel& m : models->models)
+    gpus.push_back(ScoreToJson(ScoreOnModel(*input.analysis, m, models->budget(m.tier)), kPath));
+  entry["gpus"] = std::move(gpus);
+  const Json report = {{"inputs", Json::array({entry, entry, entry, entry})}};
+  size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string text = state.range(0)
+                                 ? DumpReadable(report)
+                                 : report.dump(2, ' ', false, Json::error_handler_t::replace);
+    bytes = text.size();
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+  state.SetLabel(state.range(0) ? "DumpReadable" : "dump(2)");
+}
+BENCHMARK(BM_WriteReport)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 void BM_LoadModels(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(LoadModels());

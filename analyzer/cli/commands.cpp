@@ -43,9 +43,8 @@ bool WriteOutput(const std::string& path, const std::string& text) {
   return false;
 }
 
-std::string Dump(const Json& json) {
-  return json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
-}
+std::string Dump(const Json& json) { return DumpReadable(json); }
+std::string DumpReport(const Json& report) { return DumpReadable(report, ReportSizeHint(report)); }
 
 // --sarif-root DIR: the folder %SRCROOT% stands for, through symlinks as the
 // working folder is; nullopt after an error on stderr.
@@ -286,7 +285,7 @@ int RunAnalyze(const CommonArgs& args, const std::string& format, const std::str
                        const Json& report = result.report;
                        Rendered out;
                        if (format == "json")
-                         out.text = Dump(report);
+                         out.text = DumpReport(report);
                        else
                          out.text = report.contains("baseline") ? RenderBaselineTable(report)
                                                                 : RenderMatrix(report);
@@ -394,7 +393,7 @@ int RunLint(CommonArgs args, const LintArgs& lint) {
                          FilterBaselineFindings(&result.report, *findings_baseline);
                        Rendered out;
                        if (lint.format == "json")
-                         out.text = Dump(result.report);
+                         out.text = DumpReport(result.report);
                        else if (lint.format == "sarif")
                          out.text = Dump(ToSarif(result.report, *sarif));
                        else
@@ -424,7 +423,7 @@ int ListRules(const std::string& format) {
                   SeverityName(rule.info.default_severity), rule.info.summary.c_str());
     text += line;
   }
-  WriteOutput("", format == "json" ? list.dump(2) + "\n" : text);
+  WriteOutput("", format == "json" ? Dump(list) : text);
   return kExitOk;
 }
 
@@ -451,7 +450,7 @@ int RunConfigDump(const std::string& config_path, const std::string& for_path) {
     }
     config = loaded.value();
   }
-  WriteOutput("", ConfigToJson(config).dump(2) + "\n");
+  WriteOutput("", Dump(ConfigToJson(config)));
   return kExitOk;
 }
 
@@ -473,9 +472,7 @@ int RunMerge(const std::vector<std::string>& paths, const std::string& output,
     return kExitBadInput;
   }
   for (const std::string& w : warnings) std::cerr << "tierlint: warning: " << w << "\n";
-  return WriteOutput(output, merged->dump(2, ' ', false, Json::error_handler_t::replace) + "\n")
-             ? kExitOk
-             : kExitBadInput;
+  return WriteOutput(output, DumpReport(*merged)) ? kExitOk : kExitBadInput;
 }
 
 int RunRender(const std::string& path, const std::string& format, const std::string& output,
@@ -493,7 +490,7 @@ int RunRender(const std::string& path, const std::string& format, const std::str
   PrintDiagnostics(ReportDiagnostics(*report));
   std::string text;
   if (format == "sarif")
-    text = ToSarif(*report, *sarif).dump(2) + "\n";
+    text = Dump(ToSarif(*report, *sarif));
   else if (format == "matrix")
     text = RenderMatrix(*report);
   else {
@@ -521,7 +518,7 @@ int RunDiff(const DiffArgs& args) {
   const ReportDiff diff = DiffReports(*old_report, *new_report, options);
   std::string text;
   if (args.format == "json") {
-    text = DiffJson(diff).dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+    text = Dump(DiffJson(diff));
   } else if (args.format == "markdown") {
     MarkdownOptions markdown;
     markdown.link_base = args.link_base;
@@ -541,7 +538,7 @@ int RunModels(const std::string& models_dir, const std::string& format) {
   }
   Json list = Json::array();
   for (const GpuModel& m : models->models) list.push_back(ModelSummaryJson(m));
-  WriteOutput("", format == "json" ? list.dump(2) + "\n" : RenderModels(list));
+  WriteOutput("", format == "json" ? Dump(list) : RenderModels(list));
   return kExitOk;
 }
 
@@ -567,11 +564,8 @@ int RunCalibrate(CalibrateArgs args) {
                 << "folder as " << report->gpu_id << ".json\n";
     }
   }
-  WriteOutput("", args.format == "json"
-                      ? CalibrationJson(*report, args.worst)
-                                .dump(2, ' ', false, Json::error_handler_t::replace) +
-                            "\n"
-                      : CalibrationText(*report, args.worst));
+  WriteOutput("", args.format == "json" ? Dump(CalibrationJson(*report, args.worst))
+                                        : CalibrationText(*report, args.worst));
   return kExitOk;
 }
 

@@ -22,6 +22,28 @@ inline Json Number(double value) {
   return std::round(value * 1000.0) / 1000.0;
 }
 
+// An empty object with room for `members`: ordered_json keeps members in a
+// vector of pair<const string, Json>, whose growth copies every member deep
+// (the const key makes the pair's move not noexcept). A report's score and
+// profile objects hold subtrees; reserving keeps them from being copied.
+inline Json ObjectWithRoom(size_t members) {
+  Json object = Json::object();
+  object.get_ref<Json::object_t&>().reserve(members);
+  return object;
+}
+
+// `json` as tierlint writes its reports: indented by two spaces, one member or
+// element per line, except that an array of scalars short enough to read at a
+// glance ([line, instructions, alu, tex], a variant's defines) stays on one
+// line. nlohmann's dump(2) gives every number of the per-line tables a line of
+// its own: 40% of an all-models report's bytes and of its writing time. Strings
+// are escaped as dump() escapes them, invalid UTF-8 replaced. Ends in "\n".
+// `size_hint`: the bytes to reserve up front. Growing a report's string by
+// doubling writes and copies about three times its size in fresh pages, and
+// the page faults of that cost more than the writing; a generous hint costs
+// only address space (pages are touched as they are written).
+std::string DumpReadable(const Json& json, size_t size_hint = 0);
+
 // `object[key]` when `object` has it, else an empty array: a reference, where
 // `object.value(key, Json::array())` would copy the member (a report's
 // "inputs" is megabytes).

@@ -1,6 +1,7 @@
 #include "driver/file_result.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "analyses/coverage_annotation.h"
 #include "core/diagnostic_json.h"
@@ -53,26 +54,30 @@ DeclaredCoverage CoverageOf(const std::string& file, const CoverageAnnotation& i
 
 }  // namespace
 
-Json FileResultToJson(const FileResult& r) {
+Json FileResultToJson(FileResult& r) {
   Json j;
-  j["entries"] = r.entries;
+  j["entries"] = std::move(r.entries);
   Json findings = Json::array();
   for (const auto& [f, file, variant] : r.findings)
     findings.push_back({{"finding", FindingToJson(f)}, {"file", file}, {"variant", variant}});
-  j["findings"] = findings;
+  j["findings"] = std::move(findings);
   Json suppressions = Json::array();
   for (const Suppression& s : r.suppressions) suppressions.push_back(SuppressionToJson(s));
-  j["suppressions"] = suppressions;
+  j["suppressions"] = std::move(suppressions);
   j["bad_input"] = r.bad_input;
   Json included = Json::array();
   for (const auto& [path, hash] : r.included) included.push_back({path, hash});
-  j["included"] = included;
+  j["included"] = std::move(included);
   return j;
 }
 
-FileResult FileResultFromJson(const Json& j) {
+void TakeBackEntries(Json& json, FileResult& r) {
+  r.entries = std::move(json["entries"].get_ref<Json::array_t&>());
+}
+
+FileResult FileResultFromJson(Json&& j) {
   FileResult r;
-  for (const Json& e : j.at("entries")) r.entries.push_back(e);
+  r.entries = std::move(j.at("entries").get_ref<Json::array_t&>());
   for (const Json& f : j.at("findings"))
     r.findings.emplace_back(FindingFromJson(f.at("finding")), f.at("file").get<std::string>(),
                             f.at("variant").get<std::string>());
@@ -98,7 +103,7 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
     for (const std::string& inc : input.included_files)
       if (std::find(included.begin(), included.end(), inc) == included.end())
         included.push_back(inc);
-    Json j;
+    Json j = ObjectWithRoom(12);
     j["file"] = input.file;
     j["file_index"] = file_index;
     j["stage"] = StageName(input.stage);
@@ -134,10 +139,10 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
         Json s = ScoreToJson(score, input.file);
         if (!baseline_scores.empty() && baseline_scores[i].stage == score.stage)
           s["percent_of_baseline"] = Number(PercentOfBaseline(score, baseline_scores[i]));
-        gpus.push_back(s);
-        scores.push_back(score);
+        gpus.push_back(std::move(s));
+        scores.push_back(std::move(score));
       }
-      j["gpus"] = gpus;
+      j["gpus"] = std::move(gpus);
       j["hazards"] = HazardsToJson(*input.analysis, selected);
       if (options.lint) {
         // The rules judge the GPUs this input's config chose (the run scores

@@ -37,7 +37,12 @@ FileResult ProcessFile(const std::string& file, size_t file_index, const RunOpti
                        const std::vector<GpuScore>& baseline_scores, const LintConfig& config);
 
 // A FileResult as a cache entry keeps it, and back (throws on a malformed entry).
-Json FileResultToJson(const FileResult& result);
-FileResult FileResultFromJson(const Json& json);
+// The entries (the bulk: every variant's profile and scores) are moved, not
+// copied: FileResultToJson moves them into the JSON, TakeBackEntries returns
+// them once it is encoded, and FileResultFromJson takes them from a decoded
+// entry.
+Json FileResultToJson(FileResult& result);
+void TakeBackEntries(Json& json, FileResult& result);
+FileResult FileResultFromJson(Json&& json);
 
 }  // namespace tierlint

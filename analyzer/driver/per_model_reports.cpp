@@ -16,9 +16,7 @@ namespace fs = std::filesystem;
 constexpr const char* kModelReportName = "tierlint-model-report";
 constexpr const char* kIndexName = "tierlint-report-index";
 
-std::string Dump(const Json& json) {
-  return json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
-}
+std::string Dump(const Json& json) { return DumpReadable(json); }
 
 // The finding as it reads on one model: its note and numbers there and the
 // variants it fires in there; null when it does not fire on the model. A

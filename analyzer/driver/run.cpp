@@ -284,7 +284,7 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
       const StageTimer timer(RunStage::kCacheLoad);
       if (auto cached = cache.Load(keys[i])) {
         try {
-          FileResult r = FileResultFromJson(*cached);
+          FileResult r = FileResultFromJson(std::move(*cached));
           // An included file that changed invalidates the entry.
           if (IncludesUnchanged(r.included)) {
             results[i] = std::move(r);
@@ -318,7 +318,9 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
     if (faulted) any_faulted = true;
     if (readable[i] && cache.enabled() && !faulted) {
       const StageTimer timer(RunStage::kCacheStore);
-      cache.Store(keys[i], FileResultToJson(results[i]));
+      Json stored = FileResultToJson(results[i]);
+      cache.Store(keys[i], stored);
+      TakeBackEntries(stored, results[i]);
     }
     finished(i);
   });

@@ -1,5 +1,7 @@
 #include "reports/profile_json.h"
 
+#include <utility>
+
 #include "frontend/loop_unrolling.h"
 
 namespace tierlint {
@@ -21,13 +23,13 @@ Json PathCountsToJson(const PathCounts& c) {
   Json by_op;
   for (size_t k = 0; k < kComplexOpCount; ++k)
     by_op[ComplexOpName(static_cast<ComplexOp>(k))] = Number(all.complex[k]);
-  alu["by_op"] = by_op;
+  alu["by_op"] = std::move(by_op);
   Json by_precision;
   for (size_t p = 0; p < kPrecisionCount; ++p)
     by_precision[PrecisionName(static_cast<Precision>(p))] = AluToJson(c.alu.by_precision[p]);
-  alu["by_precision"] = by_precision;
-  Json j;
-  j["alu"] = alu;
+  alu["by_precision"] = std::move(by_precision);
+  Json j = ObjectWithRoom(8);
+  j["alu"] = std::move(alu);
   j["tex"] = {{"total", Number(c.tex_total)},
               {"cube", Number(c.tex_cube)},
               {"cube_lod", Number(c.tex_cube_lod)},
@@ -52,7 +54,7 @@ Json PathCountsToJson(const PathCounts& c) {
 Json ProfileToJson(ShaderAnalysis& analysis) {
   const Profile& profile = analysis.profile();
   const OpCounts& counts = analysis.op_counts();
-  Json j;
+  Json j = ObjectWithRoom(16);
   j["longest"] = PathCountsToJson(profile.longest);
   j["shortest"] = PathCountsToJson(profile.shortest);
   j["total"] = PathCountsToJson(profile.total);
@@ -75,9 +77,9 @@ Json ProfileToJson(ShaderAnalysis& analysis) {
     t["projective"] = f.projective;
     t["channels_used"] = __builtin_popcount(f.channels_used);
     t["precision"] = f.relaxed ? "fp16" : "fp32";
-    textures.push_back(t);
+    textures.push_back(std::move(t));
   }
-  j["textures"] = textures;
+  j["textures"] = std::move(textures);
   const RegisterPressure& pressure = analysis.register_pressure();
   j["registers"] = {{"peak_fp32", Number(pressure.peak_fp32())},
                     {"peak_fp16", Number(pressure.peak_fp16())},
@@ -102,9 +104,9 @@ Json ProfileToJson(ShaderAnalysis& analysis) {
                 {"vector_instructions", Number(alu.vector)},
                 {"fp16_simple", Number(line.alu[Precision::kFp16].simple)}};
     l["tex"] = Number(line.tex);
-    lines.push_back(l);
+    lines.push_back(std::move(l));
   }
-  j["lines"] = lines;
+  j["lines"] = std::move(lines);
   return j;
 }
 

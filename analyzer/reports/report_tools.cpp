@@ -56,6 +56,14 @@ std::string InputLabel(const Json& input) {
   return label;
 }
 
+size_t ReportSizeHint(const Json& report) {
+  constexpr size_t kBytesPerPart = 8 << 10;
+  size_t parts = 1;
+  for (const Json& input : ArrayMember(report, "inputs"))
+    parts += 1 + ArrayMember(input, "gpus").size();
+  return parts * kBytesPerPart;
+}
+
 std::vector<Diagnostic> ReportDiagnostics(const Json& report) {
   std::vector<Diagnostic> out = DiagnosticsOf(report.value("diagnostics", Json::array()));
   for (Diagnostic& diagnostic : InputDiagnostics(report)) out.push_back(std::move(diagnostic));

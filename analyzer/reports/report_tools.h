@@ -22,6 +22,12 @@ std::string InputLabel(const Json& input);
 // own, then each file's, given once per file with a note naming the variants
 // when only some of them gave it.
 std::vector<Diagnostic> ReportDiagnostics(const Json& report);
+
+// More than the bytes `report` takes as DumpReadable writes it, as a
+// reservation (DumpReadable's size_hint): 8 KiB per input entry and per score
+// in it, where the corpus' all-models reports average 3.7 KiB per score, per-line
+// tables included. A longer shader only makes the string grow once more.
+size_t ReportSizeHint(const Json& report);
 // The part of ReportDiagnostics that the inputs gave (compile errors, missing
 // includes), without the run's own.
 std::vector<Diagnostic> InputDiagnostics(const Json& report);

@@ -55,7 +55,7 @@ std::string CyclesUnit(Stage stage) {
 Json ScoreToJson(const GpuScore& score, const std::string& main_file) {
   const GpuModel& m = *score.model;
   const StageModel& stage = m.stage(score.stage);
-  Json j;
+  Json j = ObjectWithRoom(18);
   j["id"] = m.id;
   j["name"] = m.name;
   j["tier"] = TierName(m.tier);
