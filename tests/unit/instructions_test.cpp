@@ -156,5 +156,46 @@ TEST_F(Instructions, CyclesAndLinesFollowFromInstructions) {
   }
 }
 
+// Instructions per thread are a property of the ISA and its compiler, not of
+// the part: models of one architecture counted in one compiler unit (Mali-T604,
+// T628 and T760: Midgard bundles; Adreno 305 and 3x0: ir3 slots) must agree on
+// every shader, whatever their cores and clocks, or a user comparing a T628
+// report with malioc's per-thread figure reads a number the T760 would not
+// give for the same code.
+TEST_F(Instructions, ModelsOfOneArchitectureAndUnitAgreePerThread) {
+  const struct {
+    Stage stage;
+    const char* source;
+  } shaders[] = {
+      {Stage::kFragment,
+       "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\n"
+       "uniform sampler2D t;\nlayout(location=0) out vec4 o;\n"
+       "void main() {\n  vec3 n = normalize(v.xyz);\n  vec4 s = texture(t, v.xy);\n"
+       "  o = vec4(n, 1.0) * s + pow(s, vec4(2.2));\n}\n"},
+      {Stage::kVertex,
+       "#version 310 es\nlayout(location=0) in vec4 p;\nlayout(location=1) in vec3 n;\n"
+       "uniform mat4 m;\nout vec3 vn;\n"
+       "void main() {\n  vn = normalize(mat3(m) * n);\n  gl_Position = m * p;\n}\n"},
+  };
+  size_t pairs = 0;
+  for (const auto& shader : shaders) {
+    AnalyzedInput keep = AnalyzeOk(shader.source, shader.stage);
+    for (const GpuModel& a : models_->models) {
+      for (const GpuModel& b : models_->models) {
+        if (&a >= &b || a.architecture != b.architecture ||
+            a.stage(shader.stage).instructions.unit != b.stage(shader.stage).instructions.unit)
+          continue;
+        ++pairs;
+        const GpuScore sa = ScoreOnModel(*keep.analysis, a, models_->budget(a.tier));
+        const GpuScore sb = ScoreOnModel(*keep.analysis, b, models_->budget(b.tier));
+        EXPECT_DOUBLE_EQ(sa.instructions.total, sb.instructions.total) << a.id << " vs " << b.id;
+        EXPECT_DOUBLE_EQ(sa.instructions.complex, sb.instructions.complex)
+            << a.id << " vs " << b.id;
+      }
+    }
+  }
+  EXPECT_GE(pairs, 6u);  // Midgard's three, Adreno 3xx's two, ... on both stages
+}
+
 }  // namespace
 }  // namespace tierlint
