@@ -26,6 +26,7 @@
 #include "frontend/lifting.h"
 #include "frontend/loop_unrolling.h"
 #include "frontend/macro_expansion.h"
+#include "frontend/matrix_reassociation.h"
 #include "frontend/optimizer_passes.h"
 
 namespace tierlint {
@@ -355,6 +356,7 @@ bool Optimize(std::vector<uint32_t>* words, bool hlsl, const std::string& path,
   *words = std::move(optimized);
   const StageTimer timer(RunStage::kLoopUnrolling);
   UnrollConstantTripLoops(words, EnvForVersion((*words)[1]));
+  ReassociateMatrixVectorProducts(words, EnvForVersion((*words)[1]));
   return true;
 }
 

@@ -45,4 +45,10 @@ const std::vector<std::string>& PostUnrollPassFlags() {
   return kFlags;
 }
 
+const std::vector<std::string>& PostReassociationPassFlags() {
+  static const std::vector<std::string> kFlags = {"--redundancy-elimination",
+                                                  "--eliminate-dead-code-aggressive"};
+  return kFlags;
+}
+
 }  // namespace tierlint

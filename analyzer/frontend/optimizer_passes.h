@@ -32,4 +32,10 @@ const std::vector<std::string>& CostPassFlags();
 // on an optimized module (18 of 30 passes).
 const std::vector<std::string>& PostUnrollPassFlags();
 
+// The passes that follow the reassociation of matrix products
+// (frontend/matrix_reassociation.h): the matrix-vector products it makes can
+// repeat one the shader computes beside them (common subexpressions), and what
+// fed only the removed matrix products is dead.
+const std::vector<std::string>& PostReassociationPassFlags();
+
 }  // namespace tierlint
