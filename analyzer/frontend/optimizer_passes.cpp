@@ -4,6 +4,9 @@ namespace tierlint {
 
 const std::vector<std::string>& CostPassFlags() {
   static const std::vector<std::string> kFlags = {
+      // Specialization constants at their defaults, as a pipeline that gives
+      // no value compiles them: what they select folds like any constant.
+      "--freeze-spec-const",
       // Calls and returns: one function, one exit (GPUs inline everything).
       "--wrap-opkill", "--merge-return", "--inline-entry-points-exhaustive",
       "--eliminate-dead-functions",

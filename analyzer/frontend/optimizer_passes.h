@@ -11,6 +11,9 @@
 // went (4 of the 8 aggressive DCEs, 3 of 4 dead-branch eliminations, 2 of 3
 // local single-block/single-store eliminations, a scalar replacement, a
 // merge-blocks, a simplification); every kind of pass stays at least once.
+// --freeze-spec-const came later (issue #16): specialization constants at
+// their defaults, as the compilers saw the oracle's corpus (spirv-cross's
+// ESSL makes them plain constants), so that a switch on one folds.
 #pragma once
 
 #include <string>

@@ -382,5 +382,21 @@ TEST(Lines, OpsWithoutAnOpLineCountOnTheNearestLine) {
   EXPECT_EQ(tex, input.analysis->profile().total.tex_total);
 }
 
+// sascha-vulkan's hdr/gbuffer.vert switches on `layout(constant_id = 0) const
+// int type = 0`: a pipeline that gives no value runs the default's case only
+// (the oracle's ESSL, from spirv-cross, has the default as a constant: Mesa
+// 22.3's ir3 issues 44 slots, one case's code). Counted with both cases, the
+// shader came out 96 slots on ir3-a330, with the default's alone 58.
+TEST(OpCounts, SpecializationConstantSelectsAtItsDefault) {
+  auto input = AnalyzeOk(
+      "#version 450\nlayout(constant_id = 0) const int type = 0;\n"
+      "layout(location = 0) in vec4 v;\nlayout(location = 0) out vec4 o;\n"
+      "void main() {\n  switch (type) {\n    case 0: o = v * 2.0; break;\n"
+      "    default: o = sin(v) * v + v; break;\n  }\n}\n");
+  const PathCounts& total = input.analysis->profile().total;
+  EXPECT_EQ(total.alu.Sum().simple, 4);
+  EXPECT_EQ(total.alu.Sum().complex_total(), 0);
+}
+
 }  // namespace
 }  // namespace tierlint
