@@ -334,29 +334,35 @@ spv_target_env EnvForVersion(uint32_t version) {
 bool Optimize(std::vector<uint32_t>* words, bool hlsl, const std::string& path,
               std::vector<Diagnostic>* diagnostics) {
   if (words->size() < 5) return false;
-  spvtools::Optimizer optimizer(EnvForVersion((*words)[1]));
+  const spv_target_env env = EnvForVersion((*words)[1]);
   std::string messages;
-  optimizer.SetMessageConsumer(
-      [&](spv_message_level_t level, const char*, const spv_position_t&, const char* message) {
-        if (level <= SPV_MSG_ERROR) messages += message;
-      });
-  if (hlsl) optimizer.RegisterLegalizationPasses();
-  optimizer.RegisterPassesFromFlags(CostPassFlags());
-  std::vector<uint32_t> optimized;
-  spvtools::OptimizerOptions options;
-  options.set_run_validator(false);
-  {
-    const StageTimer timer(RunStage::kOptimizer);
+  const auto run = [&](const std::vector<std::string>& flags, bool legalize) {
+    spvtools::Optimizer optimizer(env);
+    optimizer.SetMessageConsumer(
+        [&](spv_message_level_t level, const char*, const spv_position_t&, const char* message) {
+          if (level <= SPV_MSG_ERROR) messages += message;
+        });
+    if (legalize) optimizer.RegisterLegalizationPasses();
+    optimizer.RegisterPassesFromFlags(flags);
+    std::vector<uint32_t> optimized;
+    spvtools::OptimizerOptions options;
+    options.set_run_validator(false);
     if (!optimizer.Run(words->data(), words->size(), &optimized, options)) {
       diagnostics->push_back(
           {Severity::kError, {path}, "spirv-opt failed: " + ValidUtf8(messages)});
       return false;
     }
+    *words = std::move(optimized);
+    return true;
+  };
+  {
+    const StageTimer timer(RunStage::kOptimizer);
+    if (!run(SsaPassFlags(), hlsl)) return false;
+    ReassociateMatrixVectorProducts(words);
+    if (!run(CostPassFlags(), false)) return false;
   }
-  *words = std::move(optimized);
   const StageTimer timer(RunStage::kLoopUnrolling);
-  UnrollConstantTripLoops(words, EnvForVersion((*words)[1]));
-  ReassociateMatrixVectorProducts(words, EnvForVersion((*words)[1]));
+  UnrollConstantTripLoops(words, env);
   return true;
 }
 

@@ -6,11 +6,6 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include <spirv-tools/libspirv.hpp>
-#include <spirv-tools/optimizer.hpp>
-
-#include "frontend/optimizer_passes.h"
-
 #ifndef SPV_ENABLE_UTILITY_CODE
 #define SPV_ENABLE_UTILITY_CODE
 #endif
@@ -206,7 +201,7 @@ class Reassociation {
 
 }  // namespace
 
-int ReassociateMatrixVectorProducts(std::vector<uint32_t>* words, spv_target_env env) {
+int ReassociateMatrixVectorProducts(std::vector<uint32_t>* words) {
   // Most shaders have no matrix product: a scan spares them the rewrite's index.
   bool has_product = false;
   for (size_t at = kHeaderWords; at < words->size() && !has_product;) {
@@ -216,28 +211,7 @@ int ReassociateMatrixVectorProducts(std::vector<uint32_t>* words, spv_target_env
     at += length;
   }
   if (!has_product) return 0;
-  std::vector<uint32_t> rewritten = *words;
-  const int count = Reassociation(&rewritten).Run();
-  if (count == 0) return 0;
-  // The inner products are new instructions: `model * position` in
-  // `projection * view * model * position` is often computed again beside it
-  // for a varying, which the compiler's CSE would share.
-  spvtools::Optimizer optimizer(env);
-  optimizer.SetMessageConsumer(
-      [](spv_message_level_t, const char*, const spv_position_t&, const char*) {});
-  optimizer.RegisterPassesFromFlags(PostReassociationPassFlags());
-  spvtools::OptimizerOptions options;
-  options.set_run_validator(false);
-  std::vector<uint32_t> optimized;
-  if (!optimizer.Run(rewritten.data(), rewritten.size(), &optimized, options)) return 0;
-  // The rewrite must not make a module invalid (one that was invalid before,
-  // such as glslang's bool in a uniform block, may stay so).
-  spvtools::SpirvTools tools(env);
-  tools.SetMessageConsumer(
-      [](spv_message_level_t, const char*, const spv_position_t&, const char*) {});
-  if (!tools.Validate(optimized) && tools.Validate(*words)) return 0;
-  *words = std::move(optimized);
-  return count;
+  return Reassociation(words).Run();
 }
 
 }  // namespace tierlint

@@ -16,25 +16,28 @@
 // for this). The rewrite is exact algebra, one rounding order for another,
 // which GLSL's precision rules allow.
 //
-// Only a matrix product used once is rewritten: one that is also used
-// elsewhere is computed anyway (GLSL IR grafts single-use expressions into
-// their use before its algebraic pass sees them, and keeps a variable used
-// twice as a variable).
+// Only a matrix product used once in the source is rewritten: one that is
+// also used elsewhere is computed anyway. GLSL IR grafts an expression used
+// once into its use before its algebraic pass sees it, and keeps a variable
+// used twice as a variable: raylib's lighting_instancing.vs stores
+// `mvp * instanceTransform` in a variable and multiplies it by the same vector
+// twice, and ir3 issues the whole product (64 cat3, 34 cat2). So the rewrite
+// runs before CSE would merge the two uses into one.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
-#include <spirv-tools/libspirv.h>
-
 namespace tierlint {
 
-// Rewrites `words` (an optimized module, its functions in SSA form) and
-// returns the number of matrix products it took out; the products whose only
-// use was rewritten are removed, with their names and decorations, and the
-// post-rewrite passes (PostReassociationPassFlags) run. A new intermediate
-// vector keeps RelaxedPrecision when the matrix product it replaces had it.
-// Leaves `words` as it was when nothing is rewritten.
-int ReassociateMatrixVectorProducts(std::vector<uint32_t>* words, spv_target_env env);
+// Rewrites `words` (a module whose functions are SSA values, before common
+// subexpressions are merged: SsaPassFlags() in frontend/optimizer_passes.h)
+// in place and returns the number of matrix products it took out; the
+// products whose only use was rewritten are removed, with their names and
+// decorations. A new intermediate vector keeps RelaxedPrecision when the
+// matrix product it replaces had it. The inner products it adds can repeat a
+// product the shader computes beside them (`model * position` for a varying):
+// the CSE that follows shares them, as the compiler's does.
+int ReassociateMatrixVectorProducts(std::vector<uint32_t>* words);
 
 }  // namespace tierlint

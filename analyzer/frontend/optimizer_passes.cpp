@@ -2,7 +2,7 @@
 
 namespace tierlint {
 
-const std::vector<std::string>& CostPassFlags() {
+const std::vector<std::string>& SsaPassFlags() {
   static const std::vector<std::string> kFlags = {
       // Specialization constants at their defaults, as a pipeline that gives
       // no value compiles them: what they select folds like any constant.
@@ -14,7 +14,12 @@ const std::vector<std::string>& CostPassFlags() {
       "--private-to-local", "--scalar-replacement=100", "--convert-local-access-chains",
       "--eliminate-dead-code-aggressive", "--ssa-rewrite",
       // Constants folded and propagated; what is dead goes.
-      "--ccp", "--eliminate-dead-code-aggressive",
+      "--ccp", "--eliminate-dead-code-aggressive"};
+  return kFlags;
+}
+
+const std::vector<std::string>& CostPassFlags() {
+  static const std::vector<std::string> kFlags = {
       // Loops marked for unrolling (frontend/loop_unrolling.h marks them).
       "--loop-unroll",
       // Common subexpressions, and what unrolling and folding exposed.
@@ -45,12 +50,6 @@ const std::vector<std::string>& PostUnrollPassFlags() {
       "--eliminate-dead-code-aggressive",
       "--redundancy-elimination",
       "--merge-blocks"};
-  return kFlags;
-}
-
-const std::vector<std::string>& PostReassociationPassFlags() {
-  static const std::vector<std::string> kFlags = {"--redundancy-elimination",
-                                                  "--eliminate-dead-code-aggressive"};
   return kFlags;
 }
 

@@ -21,24 +21,25 @@
 
 namespace tierlint {
 
-// The passes, as spirv-opt flags (spvtools::Optimizer::RegisterPassesFromFlags).
+// The passes, as spirv-opt flags (spvtools::Optimizer::RegisterPassesFromFlags),
+// in two runs: SsaPassFlags() makes one function of SSA values with its
+// constants folded, CostPassFlags() does the rest (unrolling, common
+// subexpressions, vector DCE, if-conversion). Between the two the front end
+// reassociates matrix products (frontend/matrix_reassociation.h): there, as in
+// the GLSL IR Mesa rewrites, a product used once in the source is used once,
+// before CSE merges equal expressions into one value used many times.
+const std::vector<std::string>& SsaPassFlags();
 const std::vector<std::string>& CostPassFlags();
 
 // The passes that follow the unrolling of constant-trip loops
-// (frontend/loop_unrolling.h) on a module CostPassFlags() already optimized:
+// (frontend/loop_unrolling.h) on a module SsaPassFlags() and CostPassFlags() already optimized:
 // what the copies of a loop body expose (constants, common subexpressions,
 // dead code, selects, blocks to merge). Chosen the same way, taking passes out
-// of CostPassFlags() in turn while the 415 variants' profiles stayed
+// of the two lists in turn while the 415 variants' profiles stayed
 // byte-identical: the inlining, SSA and access-chain passes before the first
 // --ccp, the single-block/store eliminations, dead-insert and dead-branch
 // elimination, array copy propagation and load-size reduction changed nothing
 // on an optimized module (18 of 30 passes).
 const std::vector<std::string>& PostUnrollPassFlags();
-
-// The passes that follow the reassociation of matrix products
-// (frontend/matrix_reassociation.h): the matrix-vector products it makes can
-// repeat one the shader computes beside them (common subexpressions), and what
-// fed only the removed matrix products is dead.
-const std::vector<std::string>& PostReassociationPassFlags();
 
 }  // namespace tierlint

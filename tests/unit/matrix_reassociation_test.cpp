@@ -50,6 +50,17 @@ TEST(MatrixReassociation, SharedMatrixProductIsKept) {
             96);
 }
 
+// raylib's lighting_instancing.vs: `mat4 mvpi = mvp * instanceTransform;`,
+// then `mvpi * vec4(vertexPosition, 1.0)` twice. Mesa 22.3's ir3 computes the
+// product (64 cat3 multiply-adds, 34 cat2): the variable is used twice in the
+// source, though the two uses are one expression once CSE merges them.
+TEST(MatrixReassociation, ProductInAVariableUsedTwiceIsKeptThoughItsUsesAreEqual) {
+  EXPECT_EQ(SimpleOps(Vert("uniform U { mat4 P; };\nlayout(location=2) in mat4 T;\n"
+                           "layout(location=0) out vec4 world;",
+                           "mat4 pt = P * T;\nworld = pt * p;\ngl_Position = pt * p;")),
+            80);
+}
+
 // The inner product it makes can be one the shader computes beside it
 // (`model * pos` for a varying): it is computed once (16 + 16 + 16).
 TEST(MatrixReassociation, InnerProductIsSharedWithTheSameProductElsewhere) {
@@ -63,7 +74,7 @@ TEST(MatrixReassociation, InnerProductIsSharedWithTheSameProductElsewhere) {
 TEST(MatrixReassociation, ModuleWithoutMatrixProductIsUnchanged) {
   std::vector<uint32_t> words = {0x07230203, 0x00010000, 0, 1, 0};
   const std::vector<uint32_t> before = words;
-  EXPECT_EQ(ReassociateMatrixVectorProducts(&words, SPV_ENV_UNIVERSAL_1_0), 0);
+  EXPECT_EQ(ReassociateMatrixVectorProducts(&words), 0);
   EXPECT_EQ(words, before);
 }
 
