@@ -2,8 +2,11 @@
 
 namespace tierlint {
 
-const std::vector<std::string>& CostPassFlags() {
+const std::vector<std::string>& SsaPassFlags() {
   static const std::vector<std::string> kFlags = {
+      // Specialization constants at their defaults, as a pipeline that gives
+      // no value compiles them: what they select folds like any constant.
+      "--freeze-spec-const",
       // Calls and returns: one function, one exit (GPUs inline everything).
       "--wrap-opkill", "--merge-return", "--inline-entry-points-exhaustive",
       "--eliminate-dead-functions",
@@ -11,7 +14,12 @@ const std::vector<std::string>& CostPassFlags() {
       "--private-to-local", "--scalar-replacement=100", "--convert-local-access-chains",
       "--eliminate-dead-code-aggressive", "--ssa-rewrite",
       // Constants folded and propagated; what is dead goes.
-      "--ccp", "--eliminate-dead-code-aggressive",
+      "--ccp", "--eliminate-dead-code-aggressive"};
+  return kFlags;
+}
+
+const std::vector<std::string>& CostPassFlags() {
+  static const std::vector<std::string> kFlags = {
       // Loops marked for unrolling (frontend/loop_unrolling.h marks them).
       "--loop-unroll",
       // Common subexpressions, and what unrolling and folding exposed.

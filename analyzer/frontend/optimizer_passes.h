@@ -11,6 +11,9 @@
 // went (4 of the 8 aggressive DCEs, 3 of 4 dead-branch eliminations, 2 of 3
 // local single-block/single-store eliminations, a scalar replacement, a
 // merge-blocks, a simplification); every kind of pass stays at least once.
+// --freeze-spec-const came later (issue #16): specialization constants at
+// their defaults, as the compilers saw the oracle's corpus (spirv-cross's
+// ESSL makes them plain constants), so that a switch on one folds.
 #pragma once
 
 #include <string>
@@ -18,14 +21,21 @@
 
 namespace tierlint {
 
-// The passes, as spirv-opt flags (spvtools::Optimizer::RegisterPassesFromFlags).
+// The passes, as spirv-opt flags (spvtools::Optimizer::RegisterPassesFromFlags),
+// in two runs: SsaPassFlags() makes one function of SSA values with its
+// constants folded, CostPassFlags() does the rest (unrolling, common
+// subexpressions, vector DCE, if-conversion). Between the two the front end
+// reassociates matrix products (frontend/matrix_reassociation.h): there, as in
+// the GLSL IR Mesa rewrites, a product used once in the source is used once,
+// before CSE merges equal expressions into one value used many times.
+const std::vector<std::string>& SsaPassFlags();
 const std::vector<std::string>& CostPassFlags();
 
 // The passes that follow the unrolling of constant-trip loops
-// (frontend/loop_unrolling.h) on a module CostPassFlags() already optimized:
+// (frontend/loop_unrolling.h) on a module SsaPassFlags() and CostPassFlags() already optimized:
 // what the copies of a loop body expose (constants, common subexpressions,
 // dead code, selects, blocks to merge). Chosen the same way, taking passes out
-// of CostPassFlags() in turn while the 415 variants' profiles stayed
+// of the two lists in turn while the 415 variants' profiles stayed
 // byte-identical: the inlining, SSA and access-chain passes before the first
 // --ccp, the single-block/store eliminations, dead-insert and dead-branch
 // elimination, array copy propagation and load-size reduction changed nothing
