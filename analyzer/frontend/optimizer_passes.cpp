@@ -4,6 +4,11 @@ namespace tierlint {
 
 const std::vector<std::string>& CostPassFlags() {
   static const std::vector<std::string> kFlags = {
+      // Specialization constants at their defaults, as ordinary constants: a
+      // driver compiles a pipeline with its constants' values known, and a
+      // spec constant left symbolic would keep every case of a switch on it
+      // (hdr/gbuffer.frag: 3 cube fetches where the compiler sees one).
+      "--freeze-spec-const", "--fold-spec-const-op-composite",
       // Calls and returns: one function, one exit (GPUs inline everything).
       "--wrap-opkill", "--merge-return", "--inline-entry-points-exhaustive",
       "--eliminate-dead-functions",
@@ -11,7 +16,7 @@ const std::vector<std::string>& CostPassFlags() {
       "--private-to-local", "--scalar-replacement=100", "--convert-local-access-chains",
       "--eliminate-dead-code-aggressive", "--ssa-rewrite",
       // Constants folded and propagated; what is dead goes.
-      "--ccp", "--eliminate-dead-code-aggressive",
+      "--ccp", "--eliminate-dead-branches", "--eliminate-dead-code-aggressive",
       // Loops marked for unrolling (frontend/loop_unrolling.h marks them).
       "--loop-unroll",
       // Common subexpressions, and what unrolling and folding exposed.

@@ -11,6 +11,12 @@
 // went (4 of the 8 aggressive DCEs, 3 of 4 dead-branch eliminations, 2 of 3
 // local single-block/single-store eliminations, a scalar replacement, a
 // merge-blocks, a simplification); every kind of pass stays at least once.
+//
+// Added since (issue #16): specialization constants frozen at their defaults
+// first, and a dead-branch elimination right after the first --ccp, so a
+// switch or an if on a spec constant keeps only the code its value selects
+// before unrolling and if-conversion see the rest (the 4 models' calibrate
+// rows on the Vulkan corpus: ir3-a330 fragment rho 0.941 -> 0.977).
 #pragma once
 
 #include <string>

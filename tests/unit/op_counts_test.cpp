@@ -382,5 +382,29 @@ TEST(Lines, OpsWithoutAnOpLineCountOnTheNearestLine) {
   EXPECT_EQ(tex, input.analysis->profile().total.tex_total);
 }
 
+// A switch on a specialization constant, as vulkan-samples' hdr/gbuffer.frag
+// picks its material: the pipeline is compiled with the constant's value
+// known, so only its case remains (Mesa 22.3.6 ir3-a330 on gbuffer.frag, the
+// Vulkan GLSL through spirv-cross to ESSL: cat5 = 1 of the 3 cube fetches,
+// 62 slots where the three cases counted 206). Default 0: the first case's
+// one fetch; the other cases' fetches and their complex ops are gone.
+TEST(OpCounts, SwitchOnASpecializationConstantKeepsOnlyItsDefaultCase) {
+  const std::string shader =
+      "#version 450\nlayout(binding=0) uniform samplerCube env;\n"
+      "layout(location=0) in vec3 uvw;\nlayout(location=1) in vec3 n;\n"
+      "layout(location=0) out vec4 o;\nlayout(constant_id=0) const int kind = 0;\n"
+      "void main() {\n  vec4 c = vec4(0.0);\n  switch (kind) {\n"
+      "    case 0: c = texture(env, uvw); break;\n"
+      "    case 1: c = texture(env, reflect(-normalize(uvw), normalize(n))); break;\n"
+      "    case 2: c = texture(env, refract(-normalize(uvw), n, 0.6)); break;\n  }\n"
+      "  o = c;\n}\n";
+  auto input = AnalyzeOk(shader);
+  const PathCounts& all = input.analysis->profile().total;
+  EXPECT_EQ(all.tex_total, 1);
+  EXPECT_EQ(all.tex_cube, 1);
+  EXPECT_EQ(all.alu.Sum().complex_total(), 0);
+  EXPECT_EQ(all.branches, 0);
+}
+
 }  // namespace
 }  // namespace tierlint
