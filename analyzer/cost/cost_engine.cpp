@@ -28,6 +28,7 @@ BlockCost CostOfBlock(ShaderAnalysis& analysis, uint32_t block, const StageModel
   PipeCycles& c = out.cycles;
   c.alu_simple = out.issue.simple / threads;
   c.alu_complex = out.issue.complex / threads;
+  c.alu_latency = out.issue.latency / threads;
   c.alu = out.issue.alu / threads;
   for (uint32_t f : work.fetches) c.tex += FetchCycles(analysis.op_counts().fetches()[f], stage);
   c.varying = work.varying_components / Positive(stage.varyings.components_per_cycle.value);
@@ -97,6 +98,7 @@ GpuScore ScoreOnModel(ShaderAnalysis& analysis, const GpuModel& model, const Tie
       out.alu += blocks[b].alu * m;
       out.alu_simple += blocks[b].alu_simple * m;
       out.alu_complex += blocks[b].alu_complex * m;
+      out.alu_latency += blocks[b].alu_latency * m;
       out.tex += blocks[b].tex * m;
       out.varying += blocks[b].varying * m;
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analyses/dependent_chains.h"
+
 namespace tierlint {
 namespace {
 
@@ -106,6 +108,16 @@ AluIssue BlockAluIssue(ShaderAnalysis& analysis, uint32_t block, const StageMode
   const BlockWork& work = analysis.op_counts().blocks()[block];
   AluIssue issue;
   issue.simple = SimpleInstructions(work.alu, stage) + IssueSlots(analysis, block, stage);
+  // Without interlocks a block takes at least its longest dependent chain:
+  // the delays independent work does not fill are nops.
+  const ChainDelays delays{stage.alu.dependent_alu_slots.value,
+                           stage.alu.dependent_sync_slots.value};
+  if (delays.alu_to_alu > 0 || delays.alu_to_sync > 0) {
+    const double chain = LongestDependentChain(analysis.module(), analysis.entry().blocks[block],
+                                               delays, analysis.stage() == Stage::kFragment);
+    issue.latency = std::max(0.0, chain - issue.simple);
+    issue.simple += issue.latency;
+  }
   issue.complex = ComplexInstructions(work.alu, stage);
   issue.alu = stage.alu.complex_issue == ComplexIssue::kShared
                   ? issue.simple + issue.complex

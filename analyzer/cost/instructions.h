@@ -19,6 +19,7 @@ double ThreadsPerClock(const StageModel& stage);
 // What the arithmetic pipe issues for one thread, in instructions.
 struct AluIssue {
   double simple = 0;   // simple ops over the issue rate, plus the per-shader and per-fetch slots
+  double latency = 0;  // of `simple`, the nops a dependent chain longer than the work adds
   double complex = 0;  // complex ops, each complex_cycles[kind] / complex_per_cycle
   double alu = 0;      // simple + complex (shared issue) or the larger (their own slot)
 };

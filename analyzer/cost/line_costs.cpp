@@ -26,16 +26,23 @@ ModelLineCosts LineCostsOnModel(ShaderAnalysis& analysis, const StageModel& stag
   const double alu_scale = issued > 0 ? total.alu / issued : 0;
   const double all_pipes = total.alu + total.tex + total.varying;
   const bool words = stage.instructions.translation == InstructionTranslation::kWords;
+  auto line_issue = [&](const LineKey& key, const LineCounts& line) {
+    auto slots = fetch_slots.find(key);
+    return SimpleInstructions(line.alu, stage) + ComplexInstructions(line.alu, stage) +
+           (slots == fetch_slots.end() ? 0 : slots->second);
+  };
+  // The nops of dependent chains belong to no one line: spread over the
+  // lines by their issue, as the delays they wait sit between their ops.
+  double lines_issue = 0;
+  for (const auto& [key, line] : counts.lines()) lines_issue += line_issue(key, line);
+  const double latency_per_issue = lines_issue > 0 ? total.alu_latency * threads / lines_issue : 0;
   ModelLineCosts out;
   double instructions_taken = 0, alu_taken = 0, tex_taken = 0;
   for (const auto& [key, line] : counts.lines()) {
     ModelLineCost cost;
     cost.file = key.file;
     cost.line = key.line;
-    auto slots = fetch_slots.find(key);
-    const double issue = SimpleInstructions(line.alu, stage) +
-                         ComplexInstructions(line.alu, stage) +
-                         (slots == fetch_slots.end() ? 0 : slots->second);
+    const double issue = line_issue(key, line) * (1 + latency_per_issue);
     cost.alu = issue / threads * alu_scale;
     auto tex = fetch_cycles.find(key);
     cost.tex = tex == fetch_cycles.end() ? 0 : tex->second;

@@ -9,6 +9,7 @@ struct PipeCycles {
   double alu = 0;  // arithmetic: simple + complex (shared issue) or max (parallel slot)
   double alu_simple = 0;
   double alu_complex = 0;
+  double alu_latency = 0;       // of alu_simple, the nops of dependent chains (cost/instructions.h)
   double tex = 0;               // texture unit
   double varying = 0;           // interpolation / load-store
   double overlap = 1;           // the model's pipe_overlap

@@ -191,6 +191,8 @@ StageModel ReadStage(const json& j) {
   stage.alu.fused_mad = alu.at("fused_mad").get<bool>();
   stage.alu.removes_dead_lanes = alu.at("removes_dead_lanes").get<bool>();
   stage.alu.per_shader_slots = ReadOptionalSlots(alu, "per_shader_slots");
+  stage.alu.dependent_alu_slots = ReadOptionalSlots(alu, "dependent_alu_slots");
+  stage.alu.dependent_sync_slots = ReadOptionalSlots(alu, "dependent_sync_slots");
 
   const json& precision = j.at("precision");
   const std::string mode = precision.at("mode").get<std::string>();

@@ -57,6 +57,11 @@ struct StageModel {
     // Issue slots per thread every run pays (ir3's preamble and end); 0 when
     // the file has none.
     Sourced per_shader_slots;
+    // Slots an ALU result needs before an ALU / a complex op, fetch or branch
+    // may read it, on a pipe without interlocks (ir3): what the scheduler
+    // cannot fill on a dependent chain is nops (analyses/dependent_chains.h).
+    // 0 when the file has none: the pipe interlocks, or the count excludes them.
+    Sourced dependent_alu_slots, dependent_sync_slots;
     bool is_vector() const {
       return organisation == AluOrganisation::kVec4 || organisation == AluOrganisation::kWideVector;
     }

@@ -182,6 +182,12 @@ std::vector<Row> StageRows(const StageModel& stage) {
   // The optional issue-slot numbers, listed where the file charges some.
   if (alu.per_shader_slots.value > 0)
     rows.push_back(SourcedRow("per_shader_slots", "alu.per_shader_slots", alu.per_shader_slots));
+  if (alu.dependent_alu_slots.value > 0 || alu.dependent_sync_slots.value > 0) {
+    rows.push_back(
+        SourcedRow("dependent_alu_slots", "alu.dependent_alu_slots", alu.dependent_alu_slots));
+    rows.push_back(
+        SourcedRow("dependent_sync_slots", "alu.dependent_sync_slots", alu.dependent_sync_slots));
+  }
   if (stage.texture.alu_slots_per_fetch.value > 0)
     rows.push_back(SourcedRow("alu_slots_per_fetch", "texture.alu_slots_per_fetch",
                               stage.texture.alu_slots_per_fetch));

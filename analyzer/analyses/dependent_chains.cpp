@@ -1,0 +1,99 @@
+#include "analyses/dependent_chains.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+#include "analyses/op_table.h"
+
+namespace tierlint {
+namespace {
+
+enum class Issue { kNone, kAlu, kSync };
+
+struct Node {
+  double done = 0;  // slot after the node's last lane issued
+  double lanes = 0;
+  bool alu = false;  // its result comes from the ALU (needs delay slots)
+};
+
+}  // namespace
+
+double LongestDependentChain(const ir::Module& module, const ir::Block& block,
+                             const ChainDelays& delays, bool fragment_stage) {
+  std::unordered_map<ir::Id, Node> nodes;
+  double longest = 0;
+  for (const ir::Instruction& instruction : block.instructions) {
+    const OpCostEntry& entry = EntryFor(module, instruction);
+    Issue issue = Issue::kNone;
+    double lanes = std::max(1u, module.ComponentCount(instruction.type));
+    bool alu_result = false;
+    switch (entry.category) {
+      case OpCategory::kArithmetic:
+        if (entry.complex_a != ComplexOp::kCount) {
+          issue = Issue::kSync;
+        } else {
+          issue = Issue::kAlu;
+          alu_result = true;
+        }
+        break;
+      case OpCategory::kTexture:
+        issue = Issue::kSync;
+        lanes = 1;
+        break;
+      case OpCategory::kLoad: {
+        const ir::PointerSource source = module.SourceOfLoad(instruction);
+        if (fragment_stage && source.variable && source.storage == spv::StorageClassInput &&
+            !module.builtins.count(source.variable)) {
+          issue = Issue::kAlu;  // bary.f, one per component
+          alu_result = true;
+        }
+        break;
+      }
+      case OpCategory::kControl:
+        if (instruction.opcode == spv::OpBranchConditional) {
+          issue = Issue::kSync;
+          lanes = 1;
+        }
+        break;
+      default:
+        break;
+    }
+    // When the operands are ready: a moved value (extract, construct,
+    // shuffle) is ready when its parts are, and costs no slot.
+    double ready = 0;
+    bool from_alu = false;
+    for (uint32_t operand : instruction.operands) {
+      auto it = nodes.find(operand);
+      if (it == nodes.end()) continue;
+      const Node& n = it->second;
+      double at = n.done;
+      if (n.alu && issue != Issue::kNone) {
+        const double delay = issue == Issue::kSync ? delays.alu_to_sync : delays.alu_to_alu;
+        at += std::max(0.0, delay - (n.lanes - 1));
+      }
+      if (at > ready) {
+        ready = at;
+        from_alu = n.alu;
+      }
+    }
+    if (!instruction.result) {
+      longest = std::max(longest, ready + (issue == Issue::kNone ? 0 : lanes));
+      continue;
+    }
+    Node node;
+    if (issue == Issue::kNone) {
+      node.done = ready;
+      node.alu = from_alu;
+      node.lanes = 1;
+    } else {
+      node.done = ready + lanes;
+      node.alu = alu_result;
+      node.lanes = lanes;
+    }
+    longest = std::max(longest, node.done);
+    nodes[instruction.result] = node;
+  }
+  return longest;
+}
+
+}  // namespace tierlint

@@ -1,0 +1,67 @@
+// Dependent chains (analyses/dependent_chains.h) on tiny shaders worked out
+// by hand, and what they add to ir3's instruction slots (cost/instructions.h).
+#include "analyses/dependent_chains.h"
+
+#include "cost/cost_engine.h"
+#include "models/gpu_model.h"
+#include "test_util.h"
+
+namespace tierlint {
+namespace {
+
+using testing::AnalyzeOk;
+
+double EntryChain(const std::string& source, const ChainDelays& delays) {
+  auto input = AnalyzeOk(source);
+  const ShaderAnalysis& a = *input.analysis;
+  return LongestDependentChain(a.module(), a.entry().blocks[0], delays, true);
+}
+
+// bary.f (1 slot, done at 1), v * 2.0 waits 3 slots (issues at 4, done 5),
+// its product with v waits 3 more (issues at 8, done 9); the output write
+// waits for nothing (ir3: outputs need no delay).
+TEST(DependentChains, ScalarChainIsItsSlotsPlusTheDelays) {
+  const std::string shader =
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in float v;\n"
+      "layout(location=0) out float o;\nvoid main() { o = (v * 2.0) * v; }\n";
+  EXPECT_EQ(EntryChain(shader, {3, 6}), 9);
+  EXPECT_EQ(EntryChain(shader, {0, 0}), 3);  // an interlocked pipe: the issues alone
+}
+
+// A fetch reports through a sync flag: its coordinate waits the ALU-to-sync
+// delay, its result none. bary.f x, y (2 slots), the sample after 6 - 1
+// (the y lane filled one), then one multiply: 2 + 5 + 1 + 4.
+TEST(DependentChains, FetchWaitsForItsCoordinateNotItsConsumer) {
+  const std::string shader =
+      "#version 310 es\nprecision highp float;\nuniform sampler2D t;\n"
+      "layout(location=0) in vec2 uv;\nlayout(location=0) out vec4 o;\n"
+      "void main() { o = texture(t, uv) * 2.0; }\n";
+  EXPECT_EQ(EntryChain(shader, {3, 6}), 12);
+}
+
+// Eight multiplies as one dependent chain, and twelve independent ops:
+// ir3 (no interlocks) issues the shorter chain in more slots.
+TEST(DependentChains, ADependentChainCostsIr3MoreThanIndependentWork) {
+  auto models = LoadModels();
+  ASSERT_TRUE(models) << models.error();
+  const std::string head =
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\n"
+      "layout(location=0) out vec4 o;\nvoid main() {\n";
+  const std::string chain = head + "  float x = v.x;\n" +
+                            "  x = x * x * x * x * x * x * x * x * x;\n" + "  o = vec4(x);\n}\n";
+  const std::string independent =
+      head + "  float a = v.x * v.y, b = v.z * v.w, c = v.x * v.z, d = v.y * v.w;\n" +
+      "  float e = v.x * v.w, f = v.y * v.z, g = v.x * v.x, h = v.y * v.y;\n" +
+      "  o = vec4(a, b, c, d) + vec4(e, f, g, h);\n}\n";
+  auto score = [&](const std::string& source, const char* id) {
+    auto input = AnalyzeOk(source);
+    const GpuModel* model = models->Find(id);
+    EXPECT_NE(model, nullptr);
+    return ScoreOnModel(*input.analysis, *model, models->budget(model->tier)).instructions.total;
+  };
+  EXPECT_GT(score(chain, "adreno-3x0"), score(independent, "adreno-3x0"));
+  EXPECT_GT(score(chain, "adreno-3x0"), 8 * 4);  // eight multiplies, 3 delay slots each
+}
+
+}  // namespace
+}  // namespace tierlint
