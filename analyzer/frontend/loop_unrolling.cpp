@@ -79,14 +79,7 @@ void RecordUnrolled(std::vector<uint32_t>* words, int count) {
 int UnrollConstantTripLoops(std::vector<uint32_t>* words, spv_target_env env,
                             const UnrollLimits& limits) {
   // Most shaders have no loop: a scan for OpLoopMerge spares them reading the module.
-  bool has_loop = false;
-  for (size_t at = kHeaderWords; at < words->size() && !has_loop;) {
-    const uint32_t length = (*words)[at] >> 16;
-    if (length == 0) break;
-    has_loop = ((*words)[at] & 0xffff) == spv::OpLoopMerge;
-    at += length;
-  }
-  if (!has_loop) return 0;
+  if (!ir::ContainsOpcode(*words, spv::OpLoopMerge)) return 0;
   auto module = ir::ReadSpirv(*words);
   if (!module) return 0;
   // The headers of the loops to unroll, by label id.

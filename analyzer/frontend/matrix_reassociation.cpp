@@ -11,6 +11,8 @@
 #endif
 #include <glslang/SPIRV/spirv.hpp>
 
+#include "ir/spirv_reader.h"
+
 namespace tierlint {
 namespace {
 
@@ -203,14 +205,7 @@ class Reassociation {
 
 int ReassociateMatrixVectorProducts(std::vector<uint32_t>* words) {
   // Most shaders have no matrix product: a scan spares them the rewrite's index.
-  bool has_product = false;
-  for (size_t at = kHeaderWords; at < words->size() && !has_product;) {
-    const uint32_t length = (*words)[at] >> 16;
-    if (length == 0) break;
-    has_product = ((*words)[at] & 0xffff) == spv::OpMatrixTimesMatrix;
-    at += length;
-  }
-  if (!has_product) return 0;
+  if (!ir::ContainsOpcode(*words, spv::OpMatrixTimesMatrix)) return 0;
   return Reassociation(words).Run();
 }
 

@@ -479,4 +479,14 @@ Result<Module> ReadSpirv(const uint32_t* words, size_t word_count) {
   return module;
 }
 
+bool ContainsOpcode(const std::vector<uint32_t>& words, uint32_t opcode) {
+  for (size_t at = kHeaderWords; at < words.size();) {
+    const uint32_t length = words[at] >> 16;
+    if (length == 0) return false;
+    if ((words[at] & 0xffff) == opcode) return true;
+    at += length;
+  }
+  return false;
+}
+
 }  // namespace tierlint::ir

@@ -14,4 +14,9 @@ namespace tierlint::ir {
 Result<Module> ReadSpirv(const std::vector<uint32_t>& words);
 Result<Module> ReadSpirv(const uint32_t* words, size_t word_count);
 
+// Whether any instruction of `words` has `opcode`: a scan of the instruction
+// headers only, so that a pass can skip the many modules it has nothing to do
+// in without reading them. Stops at a malformed length.
+bool ContainsOpcode(const std::vector<uint32_t>& words, uint32_t opcode);
+
 }  // namespace tierlint::ir
