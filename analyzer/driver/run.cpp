@@ -119,25 +119,50 @@ void ParallelFor(size_t count, size_t jobs, const std::function<void(size_t)>& b
 }
 
 // Each compile worker would build glslang's built-in tables for the languages
-// of the inputs it gets (60-150 ms each): the spawner builds them once, before
-// it forks the workers, which share them. A cached input is read here too:
-// reading is cheap beside one table.
-void WarmUpWorkers(CompilerPool& pool, const std::vector<size_t>& work,
-                   const std::vector<std::string>& files,
-                   const std::vector<const LintConfig*>& file_configs, const InputOptions& input) {
+// of the inputs it gets (60-150 ms each): a spawner per language builds them
+// once, all languages at once, and forks the workers, which share them
+// (frontend/isolated_compiler.h WarmUp). Returns `work` in the order to
+// compile it: a language's files one after another, the most common language
+// first, so that a worker keeps getting inputs its tables serve, and in a
+// language the longest sources first, so that the last inputs of the run are
+// short ones and no thread waits long at the end for another. A cached input
+// is read here too: reading is cheap beside one table.
+std::vector<size_t> WarmUpWorkers(CompilerPool& pool, const std::vector<size_t>& work,
+                                  const std::vector<std::string>& files,
+                                  const std::vector<const LintConfig*>& file_configs,
+                                  const InputOptions& input) {
   const StageTimer timer(RunStage::kWarmUp);
-  std::set<BuiltInTablesKey> keys;
+  struct Sized {
+    size_t bytes, index;
+    bool operator<(const Sized& o) const {
+      return bytes != o.bytes ? bytes > o.bytes : index < o.index;
+    }
+  };
+  std::map<CompilerPool::Language, std::vector<Sized>> by_language;
   for (size_t i : work) {
     LoadedFile file;
     AnalyzedInput failed;
-    if (!LoadInput(files[i], input, &file, &failed)) continue;
-    CompileOptions compile = input.compile;
-    if (!compile.glsl_version) compile.glsl_version = file_configs[i]->glsl_version;
-    for (const BuiltInTablesKey& key :
-         BuiltInTablesFor({files[i], file.source, file.stage, file.kind}, compile))
-      keys.insert(key);
+    CompilerPool::Language language;
+    if (LoadInput(files[i], input, &file, &failed)) {
+      CompileOptions compile = input.compile;
+      if (!compile.glsl_version) compile.glsl_version = file_configs[i]->glsl_version;
+      language = BuiltInTablesFor({files[i], file.source, file.stage, file.kind}, compile);
+    }
+    by_language[language].push_back({file.source.size(), i});
   }
-  pool.WarmUp({keys.begin(), keys.end()});
+  std::vector<std::pair<CompilerPool::Language, std::vector<Sized>>> groups(by_language.begin(),
+                                                                            by_language.end());
+  std::stable_sort(groups.begin(), groups.end(),
+                   [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
+  std::vector<CompilerPool::Language> languages;
+  std::vector<size_t> order;
+  for (auto& [language, inputs] : groups) {
+    languages.push_back(language);
+    std::sort(inputs.begin(), inputs.end());
+    for (const Sized& s : inputs) order.push_back(s.index);
+  }
+  pool.WarmUp(languages);
+  return order;
 }
 
 // The inputs of a run as its cache keys see them: each file's config (and
@@ -302,7 +327,8 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   std::sort(misses.begin(), misses.end());
 
   if (options.jobs > 1 && misses.size() > 1 && options.input.compile.isolation)
-    WarmUpWorkers(*options.input.compile.isolation, misses, files, file_configs, options.input);
+    misses =
+        WarmUpWorkers(*options.input.compile.isolation, misses, files, file_configs, options.input);
   ParallelFor(misses.size(), options.jobs, [&](size_t m) {
     const size_t i = misses[m];
     {

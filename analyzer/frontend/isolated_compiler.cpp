@@ -10,11 +10,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <new>
 #include <sstream>
 #include <thread>
@@ -552,7 +554,7 @@ void* WorkerLoop(void* arg) {
 [[noreturn]] void WorkerMain(int fd, int owner, const IsolationOptions& options) {
   // Orphaned by the spawner's short-lived child, the worker is adopted by the
   // owner (its child subreaper); only then can it ask to die with it.
-  for (int i = 0; i < 2000 && getppid() != owner; ++i) usleep(1000);
+  for (int i = 0; i < 20000 && getppid() != owner; ++i) usleep(100);
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (kill(owner, 0) != 0) _exit(0);
   g_worker_fd = fd;
@@ -639,13 +641,86 @@ int RecvFd(int socket, Clock::time_point deadline) {
   return -1;
 }
 
-[[noreturn]] void SpawnerMain(int control, int owner, const IsolationOptions& options) {
+// Runs `child_main(fd)` in a grandchild, forked through a short-lived middle
+// child so that it is orphaned and adopted by the owner (the child
+// subreaper), and hands the owner the other end of the grandchild's socket,
+// or a failure status.
+template <typename ChildMain>
+void ForkAdopted(int control, ChildMain child_main) {
+  int pair[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) {
+    SendFd(control, -1, 1);
+    return;
+  }
+  const pid_t middle = fork();
+  if (middle == 0) {
+    const pid_t child = fork();
+    if (child == 0) {
+      close(control);
+      close(pair[0]);
+      child_main(pair[1]);  // does not return
+    }
+    _exit(child > 0 ? 0 : 1);
+  }
+  close(pair[1]);
+  int status = 0;
+  if (middle > 0) {
+    while (waitpid(middle, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  const bool started = middle > 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  SendFd(control, started ? pair[0] : -1, started ? 0 : 1);
+  close(pair[0]);
+}
+
+// Serves the owner's requests on `control` until it closes: 's' forks a
+// worker; 'l' (the base spawner only) starts a language spawner.
+[[noreturn]] void SpawnerLoop(int control, int owner, const IsolationOptions& options,
+                              bool starts_languages);
+
+// A language spawner: adopted by the owner like a worker, it says hello
+// (its pid), builds the built-in tables of its language, says how long that
+// took, and then forks workers that inherit the tables.
+[[noreturn]] void LanguageSpawnerMain(int control, int owner, const IsolationOptions& options,
+                                      const std::vector<BuiltInTablesKey>& tables) {
+  for (int i = 0; i < 20000 && getppid() != owner; ++i) usleep(100);
   prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (getppid() != owner) _exit(0);
-  // Ctrl-C reaches the whole process group; the owner decides what dies.
-  signal(SIGINT, SIG_IGN);
-  signal(SIGPIPE, SIG_IGN);
-  InitializeFrontEnd();  // once, inherited by every worker
+  if (kill(owner, 0) != 0) _exit(0);
+  Writer hello;
+  hello.U8(kTagHello);
+  hello.U32(static_cast<uint32_t>(getpid()));
+  if (SendFrame(control, hello.Take(), Forever()) != Io::kOk) _exit(0);
+  // The owner says when to build: once every language spawner is started, so
+  // that the builds do not slow the forks of the ones after.
+  char go = 0;
+  if (RecvAll(control, &go, 1, Forever()) != Io::kOk || go != 'b') _exit(0);
+  const uint64_t start_ns = ThreadCpuNanoseconds();
+  BuildBuiltInTables(tables);
+  const uint64_t spent_ns = ThreadCpuNanoseconds() - start_ns;
+  char ready[1 + sizeof spent_ns] = {0};
+  std::memcpy(ready + 1, &spent_ns, sizeof spent_ns);
+  if (SendAll(control, ready, sizeof ready, Forever()) != Io::kOk) _exit(0);
+  SpawnerLoop(control, owner, options, false);
+}
+
+void StartLanguage(int control, int owner, const IsolationOptions& options) {
+  std::string keys;
+  if (RecvFrame(control, &keys, Forever()) != Io::kOk) _exit(0);
+  Reader r(keys);
+  std::vector<BuiltInTablesKey> tables(r.U32());
+  for (BuiltInTablesKey& key : tables) {
+    key.version = r.I32();
+    key.es = r.U8() != 0;
+    key.client = r.U8();
+  }
+  if (!r.done()) {
+    SendFd(control, -1, 1);
+    return;
+  }
+  ForkAdopted(control, [&](int fd) { LanguageSpawnerMain(fd, owner, options, tables); });
+}
+
+void SpawnerLoop(int control, int owner, const IsolationOptions& options, bool starts_languages) {
   for (;;) {
     char command;
     ssize_t n;
@@ -653,48 +728,23 @@ int RecvFd(int socket, Clock::time_point deadline) {
       n = read(control, &command, 1);
     } while (n < 0 && errno == EINTR);
     if (n <= 0) _exit(0);
-    if (command == 'w') {  // build built-in tables, then say so
-      std::string keys;
-      if (RecvFrame(control, &keys, Forever()) != Io::kOk) _exit(0);
-      Reader r(keys);
-      std::vector<BuiltInTablesKey> tables(r.U32());
-      for (BuiltInTablesKey& key : tables) {
-        key.version = r.I32();
-        key.es = r.U8() != 0;
-        key.client = r.U8();
-      }
-      const uint64_t start_ns = ThreadCpuNanoseconds();
-      if (r.done()) BuildBuiltInTables(tables);
-      const uint64_t spent_ns = ThreadCpuNanoseconds() - start_ns;
-      char answer[1 + sizeof spent_ns] = {0};
-      std::memcpy(answer + 1, &spent_ns, sizeof spent_ns);
-      if (SendAll(control, answer, sizeof answer, Forever()) != Io::kOk) _exit(0);
-      continue;
-    }
-    int pair[2];
-    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) {
-      SendFd(control, -1, 1);
-      continue;
-    }
-    const pid_t middle = fork();
-    if (middle == 0) {
-      const pid_t worker = fork();
-      if (worker == 0) {
-        close(control);
-        close(pair[0]);
-        WorkerMain(pair[1], owner, options);
-      }
-      _exit(worker > 0 ? 0 : 1);
-    }
-    close(pair[1]);
-    if (middle > 0) {
-      int status;
-      while (waitpid(middle, &status, 0) < 0 && errno == EINTR) {
-      }
-    }
-    SendFd(control, middle > 0 ? pair[0] : -1, middle > 0 ? 0 : 1);
-    close(pair[0]);
+    if (command == 'l' && starts_languages)
+      StartLanguage(control, owner, options);
+    else if (command == 's')
+      ForkAdopted(control, [&](int fd) { WorkerMain(fd, owner, options); });
+    else
+      _exit(0);  // not the owner's protocol: stop rather than guess
   }
+}
+
+[[noreturn]] void SpawnerMain(int control, int owner, const IsolationOptions& options) {
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != owner) _exit(0);
+  // Ctrl-C reaches the whole process group; the owner decides what dies.
+  signal(SIGINT, SIG_IGN);
+  signal(SIGPIPE, SIG_IGN);
+  InitializeFrontEnd();  // once, inherited by every language spawner and worker
+  SpawnerLoop(control, owner, options, true);
 }
 
 CompiledShader FaultShader(const CompileInput& input, CompileFault fault,
@@ -726,9 +776,21 @@ CompiledShader FaultShader(const CompileInput& input, CompileFault fault,
 // ---------------------------------------------------------------------------
 // The parent's side.
 
+// A process that forks workers: the base one (front end initialized, no
+// built-in tables) or one per language WarmUp() started (its tables built).
+struct CompilerPool::Spawner {
+  int pid = -1;
+  int fd = -1;
+  Language language;  // empty for the base spawner
+  std::mutex mutex;   // one request at a time on `fd`; guards `ready`
+  bool ready = true;  // false until the tables-built answer is read
+  std::atomic<bool> gone{false};
+};
+
 struct CompilerPool::Worker {
   int pid = -1;
   int fd = -1;
+  const Spawner* origin = nullptr;  // whose tables it was forked with
 };
 
 struct CompilerPool::Reply {
@@ -736,6 +798,29 @@ struct CompilerPool::Reply {
   std::string message;  // the fault, or an internal error when `body` is empty
   std::string body;     // the worker's reply frame
 };
+
+namespace {
+
+void StopSpawner(int pid, int fd) {
+  if (fd >= 0) close(fd);
+  if (pid <= 0) return;
+  UnregisterPid(pid);
+  kill(pid, SIGKILL);
+  while (waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+  }
+}
+
+// Reads a greeting frame: the pid of the process that sent it, 0 if none.
+uint32_t ReadHello(int fd, Clock::time_point deadline) {
+  std::string hello;
+  if (RecvFrame(fd, &hello, deadline) != Io::kOk) return 0;
+  Reader r(hello);
+  const uint8_t tag = r.U8();
+  const uint32_t pid = r.U32();
+  return tag == kTagHello && r.done() ? pid : 0;
+}
+
+}  // namespace
 
 CompilerPool::CompilerPool(const IsolationOptions& options) : options_(options) {
   if (options_.max_workers == 0)
@@ -763,26 +848,28 @@ Result<std::unique_ptr<CompilerPool>> CompilerPool::Create(const IsolationOption
     SpawnerMain(pair[1], owner, pool->options_);
   }
   close(pair[1]);
-  pool->spawner_pid_ = pid;
-  pool->spawner_fd_ = pair[0];
+  pool->base_ = std::make_unique<Spawner>();
+  pool->base_->pid = pid;
+  pool->base_->fd = pair[0];
   RegisterPid(pid);
   return pool;
 }
 
 CompilerPool::~CompilerPool() {
   std::vector<std::unique_ptr<Worker>> idle;
+  std::vector<std::unique_ptr<Spawner>> languages;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     idle.swap(idle_);
+    languages.swap(languages_);
   }
   for (std::unique_ptr<Worker>& worker : idle) Retire(std::move(worker), true, nullptr);
-  if (spawner_fd_ >= 0) close(spawner_fd_);
-  if (spawner_pid_ > 0) {
-    UnregisterPid(spawner_pid_);
-    kill(spawner_pid_, SIGKILL);
-    while (waitpid(spawner_pid_, nullptr, 0) < 0 && errno == EINTR) {
+  for (const int pid : dismissed_) {
+    while (waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
     }
   }
+  for (const std::unique_ptr<Spawner>& spawner : languages) StopSpawner(spawner->pid, spawner->fd);
+  if (base_) StopSpawner(base_->pid, base_->fd);
 }
 
 void CompilerPool::KillAllProcessesNow() {
@@ -797,88 +884,150 @@ CompilerPool::Stats CompilerPool::stats() const {
   return stats_;
 }
 
-bool CompilerPool::WarmUp(const std::vector<BuiltInTablesKey>& keys) {
-  if (keys.empty()) return true;
-  const StageTimer timer(RunStage::kIsolation);
-  std::lock_guard<std::mutex> lock(spawner_mutex_);
-  // No time limit: the keys are known versions (at most 21 x 3 tables of
-  // empty shaders), and a stale answer would confuse the next Spawn().
-  const auto deadline = Forever();
+std::unique_ptr<CompilerPool::Spawner> CompilerPool::StartLanguageSpawner(
+    const Language& language) {
+  const std::lock_guard<std::mutex> lock(base_->mutex);
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
   Writer w;
-  w.U32(static_cast<uint32_t>(keys.size()));
-  for (const BuiltInTablesKey& key : keys) {
+  w.U32(static_cast<uint32_t>(language.size()));
+  for (const BuiltInTablesKey& key : language) {
     w.I32(key.version);
     w.U8(key.es ? 1 : 0);
     w.U8(key.client);
   }
-  const char command = 'w';
-  if (spawner_fd_ < 0 || SendAll(spawner_fd_, &command, 1, deadline) != Io::kOk ||
-      SendFrame(spawner_fd_, w.Take(), deadline) != Io::kOk)
-    return false;
-  // The spawner answers with a status byte and the CPU time it spent.
-  char answer[1 + sizeof(uint64_t)];
-  size_t got = 0;
-  while (got < sizeof answer) {
-    if (WaitFor(spawner_fd_, POLLIN, deadline) != Io::kOk) return false;
-    const ssize_t n = read(spawner_fd_, answer + got, sizeof answer - got);
-    if (n == 0 || (n < 0 && errno != EINTR)) return false;
-    if (n > 0) got += static_cast<size_t>(n);
+  const char command = 'l';
+  if (base_->fd < 0 || SendAll(base_->fd, &command, 1, deadline) != Io::kOk ||
+      SendFrame(base_->fd, w.Take(), deadline) != Io::kOk)
+    return nullptr;
+  const int fd = RecvFd(base_->fd, deadline);
+  if (fd < 0) return nullptr;
+  // It greets once the owner has adopted it, before it builds the tables.
+  const uint32_t pid = ReadHello(fd, deadline);
+  if (pid == 0) {
+    close(fd);
+    return nullptr;
   }
-  StageTotals spent;
-  std::memcpy(&spent.cpu_ns[static_cast<size_t>(RunStage::kWarmUp)], answer + 1, sizeof(uint64_t));
-  spent.calls[static_cast<size_t>(RunStage::kWarmUp)] = 1;
-  AddStageTotals(spent);
-  return answer[0] == 0;
+  auto spawner = std::make_unique<Spawner>();
+  spawner->pid = static_cast<int>(pid);
+  spawner->fd = fd;
+  spawner->language = language;
+  spawner->ready = false;
+  RegisterPid(spawner->pid);
+  return spawner;
 }
 
-std::unique_ptr<CompilerPool::Worker> CompilerPool::Spawn(std::string* error) {
-  std::lock_guard<std::mutex> lock(spawner_mutex_);
+size_t CompilerPool::WarmUp(const std::vector<Language>& languages) {
+  const StageTimer timer(RunStage::kIsolation);
+  size_t covered = 0;
+  std::vector<Spawner*> started;
+  for (const Language& language : languages) {
+    if (language.empty()) continue;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const bool started = std::any_of(languages_.begin(), languages_.end(), [&](const auto& s) {
+        return s->language == language && !s->gone;
+      });
+      if (started) {
+        ++covered;
+        continue;
+      }
+      if (languages_.size() >= kMaxLanguages) continue;
+    }
+    std::unique_ptr<Spawner> spawner = StartLanguageSpawner(language);
+    if (!spawner) continue;
+    std::lock_guard<std::mutex> lock(mutex_);
+    started.push_back(spawner.get());
+    languages_.push_back(std::move(spawner));
+    ++stats_.language_spawners;
+    ++covered;
+  }
+  const char go = 'b';
+  for (Spawner* spawner : started) {
+    const std::lock_guard<std::mutex> lock(spawner->mutex);
+    if (SendAll(spawner->fd, &go, 1, Clock::now() + std::chrono::seconds(10)) != Io::kOk)
+      spawner->gone = true;
+  }
+  if (!started.empty()) has_languages_ = true;
+  return covered;
+}
+
+CompilerPool::Language CompilerPool::LanguageOf(const CompileInput& input,
+                                                const CompileOptions& options) const {
+  // Without language spawners every worker is alike: skip the source scan.
+  return has_languages_ ? BuiltInTablesFor(input, options) : Language{};
+}
+
+std::unique_ptr<CompilerPool::Worker> CompilerPool::Spawn(Spawner& spawner, std::string* error) {
+  std::lock_guard<std::mutex> lock(spawner.mutex);
+  if (!spawner.ready) {
+    // The tables-built answer comes first: the spawner forks nothing before.
+    // Tables take 60-150 ms, seconds under a sanitizer on a loaded machine.
+    char ready[1 + sizeof(uint64_t)];
+    if (RecvAll(spawner.fd, ready, sizeof ready, Clock::now() + std::chrono::seconds(120)) !=
+        Io::kOk) {
+      spawner.gone = true;
+      *error = "a compile worker spawner did not build its tables";
+      return nullptr;
+    }
+    StageTotals spent;
+    std::memcpy(&spent.cpu_ns[static_cast<size_t>(RunStage::kWarmUp)], ready + 1, sizeof(uint64_t));
+    spent.calls[static_cast<size_t>(RunStage::kWarmUp)] = 1;
+    AddStageTotals(spent);
+    spawner.ready = true;
+  }
   const auto deadline = Clock::now() + std::chrono::seconds(10);
   char command = 's';
-  if (spawner_fd_ < 0 || SendAll(spawner_fd_, &command, 1, deadline) != Io::kOk) {
+  if (spawner.fd < 0 || SendAll(spawner.fd, &command, 1, deadline) != Io::kOk) {
+    spawner.gone = true;
     *error = "the compile worker spawner is gone";
     return nullptr;
   }
-  const int fd = RecvFd(spawner_fd_, deadline);
+  const int fd = RecvFd(spawner.fd, deadline);
   if (fd < 0) {
     *error = "the compile worker spawner could not start a worker";
     return nullptr;
   }
-  std::string hello;
-  if (RecvFrame(fd, &hello, deadline) != Io::kOk) {
+  const uint32_t pid = ReadHello(fd, deadline);
+  if (pid == 0) {
     close(fd);
-    *error = "a new compile worker did not start";
-    return nullptr;
-  }
-  Reader r(hello);
-  const uint8_t tag = r.U8();
-  const uint32_t pid = r.U32();
-  if (tag != kTagHello || !r.done() || pid == 0) {
-    close(fd);
-    *error = "a new compile worker sent a malformed greeting";
+    *error = "a new compile worker did not start or sent a malformed greeting";
     return nullptr;
   }
   auto worker = std::make_unique<Worker>();
   worker->pid = static_cast<int>(pid);
   worker->fd = fd;
+  worker->origin = &spawner;
   RegisterPid(worker->pid);
   std::lock_guard<std::mutex> stats_lock(mutex_);
   ++stats_.workers_started;
   return worker;
 }
 
-std::unique_ptr<CompilerPool::Worker> CompilerPool::Acquire(std::string* error) {
+std::unique_ptr<CompilerPool::Worker> CompilerPool::Acquire(const Language& language,
+                                                            std::string* error) {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    if (!idle_.empty()) {
-      std::unique_ptr<Worker> worker = std::move(idle_.back());
-      idle_.pop_back();
+    Spawner* home = base_.get();
+    if (!language.empty()) {
+      for (const std::unique_ptr<Spawner>& spawner : languages_)
+        if (spawner->language == language && !spawner->gone) home = spawner.get();
+    }
+    // A language without a spawner compiles anywhere; one with a spawner on a
+    // worker forked with its tables. The newest idle worker first (warm caches).
+    const auto own = std::find_if(idle_.rbegin(), idle_.rend(), [&](const auto& worker) {
+      return home == base_.get() || worker->origin == home;
+    });
+    if (own != idle_.rend()) {
+      std::unique_ptr<Worker> worker = std::move(*own);
+      idle_.erase(std::next(own).base());
       return worker;
     }
     if (live_workers_ < options_.max_workers) {
       ++live_workers_;
       lock.unlock();
-      std::unique_ptr<Worker> worker = Spawn(error);
+      std::unique_ptr<Worker> worker = Spawn(*home, error);
+      // A language spawner that failed: its inputs compile on a plain worker.
+      if (!worker && home != base_.get()) worker = Spawn(*base_, error);
       if (!worker) {
         lock.lock();
         --live_workers_;
@@ -886,12 +1035,27 @@ std::unique_ptr<CompilerPool::Worker> CompilerPool::Acquire(std::string* error) 
       }
       return worker;
     }
+    if (!idle_.empty()) {
+      // The idle workers have other languages' tables: one makes room. It is
+      // reaped later: its exit (unmapping its heap) need not hold this input.
+      std::unique_ptr<Worker> other = std::move(idle_.front());
+      idle_.erase(idle_.begin());
+      close(other->fd);
+      UnregisterPid(other->pid);
+      kill(other->pid, SIGKILL);
+      dismissed_.push_back(other->pid);
+      --live_workers_;
+      continue;
+    }
     idle_changed_.wait(lock);
   }
 }
 
 void CompilerPool::Release(std::unique_ptr<Worker> worker) {
   std::lock_guard<std::mutex> lock(mutex_);
+  dismissed_.erase(std::remove_if(dismissed_.begin(), dismissed_.end(),
+                                  [](int pid) { return waitpid(pid, nullptr, WNOHANG) == pid; }),
+                   dismissed_.end());
   idle_.push_back(std::move(worker));
   idle_changed_.notify_one();
 }
@@ -930,7 +1094,7 @@ void CompilerPool::Retire(std::unique_ptr<Worker> worker, bool kill_first, int* 
   idle_changed_.notify_one();
 }
 
-CompilerPool::Reply CompilerPool::Call(const std::string& request) {
+CompilerPool::Reply CompilerPool::Call(const std::string& request, const Language& language) {
   const StageTimer timer(RunStage::kIsolation);
   Reply reply;
   std::string error;
@@ -942,7 +1106,7 @@ CompilerPool::Reply CompilerPool::Call(const std::string& request) {
   // with a fresh worker.
   for (int attempt = 0; attempt < 2 && io == Io::kClosed; ++attempt) {
     if (worker) Retire(std::move(worker), true, nullptr);
-    worker = Acquire(&error);
+    worker = Acquire(language, &error);
     if (!worker) {
       reply.message = "cannot run the compiler: " + error;
       return reply;
@@ -1016,7 +1180,7 @@ CompiledShader CompilerPool::Compile(const CompileInput& input, const CompileOpt
     auto it = known_faults_.find(key);
     if (it != known_faults_.end()) return FaultShader(input, it->second.fault, it->second.message);
   }
-  Reply reply = Call(request);
+  Reply reply = Call(request, LanguageOf(input, options));
   if (reply.fault != CompileFault::kNone) {
     const std::string message = "compiling this file " + reply.message;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -1053,7 +1217,7 @@ Result<std::string> CompilerPool::Preprocess(const CompileInput& input,
     auto it = known_faults_.find(key);
     if (it != known_faults_.end()) return Error{it->second.message};
   }
-  Reply reply = Call(request);
+  Reply reply = Call(request, LanguageOf(input, options));
   if (reply.fault != CompileFault::kNone) {
     // Compiling preprocesses the same text the same way: remember the fault so
     // that the Compile() of this input reports it without running into it.

@@ -11,6 +11,9 @@
 // as a copy of a multi-threaded parent (whose locks another thread may hold),
 // however many threads later call Compile(). The parent is the workers'
 // child subreaper, so it reaps them and reads their death signal itself.
+// WarmUp() has that spawner fork one more spawner per language of the run,
+// which builds glslang's built-in tables for it and then forks the workers
+// that compile that language.
 //
 // Test hook: TIERLINT_FAULT_INJECT="crash:NAME,hang:NAME,oom:NAME" makes a
 // worker raise SIGSEGV, sleep forever or allocate without bound when it gets
@@ -55,14 +58,25 @@ class CompilerPool {
   // the fault at once instead of running into it again.
   Result<std::string> Preprocess(const CompileInput& input, const CompileOptions& options);
 
-  // Has the spawner build glslang's built-in tables for `keys` before it
-  // forks more workers (frontend/compiler.h BuildBuiltInTables), so that they
-  // are built once for the run instead of once in each worker. Workers already
-  // running keep their own. Waits for the spawner; false if it did not answer.
-  bool WarmUp(const std::vector<BuiltInTablesKey>& keys);
+  // The built-in tables one input's compile needs (frontend/compiler.h
+  // BuiltInTablesFor): a language, as far as the pool is concerned.
+  using Language = std::vector<BuiltInTablesKey>;
+  // Starts a spawner for each language not started yet (the first
+  // kMaxLanguages of the pool, in the order given: put the most used first).
+  // Each builds glslang's built-in tables for its language, all of them at
+  // once and without waiting here, so the builds overlap each other and the
+  // first compiles, and are done once for the run instead of once in each
+  // worker. An input then goes to a worker forked with its language's tables:
+  // an idle one, a new one, or one that replaces an idle worker of another
+  // language (a fork costs far less than the tables). Inputs of a language
+  // without a spawner go to any worker, which builds its own tables. Returns
+  // how many of `languages` have a spawner.
+  size_t WarmUp(const std::vector<Language>& languages);
+  static constexpr size_t kMaxLanguages = 6;
 
   struct Stats {
     size_t requests = 0, crashes = 0, timeouts = 0, out_of_memory = 0, workers_started = 0;
+    size_t language_spawners = 0;  // started by WarmUp()
   };
   Stats stats() const;
   const IsolationOptions& options() const { return options_; }
@@ -73,24 +87,28 @@ class CompilerPool {
 
  private:
   struct Worker;
+  struct Spawner;
   struct Reply;
   explicit CompilerPool(const IsolationOptions& options);
 
-  Reply Call(const std::string& request);
-  std::unique_ptr<Worker> Acquire(std::string* error);
+  Language LanguageOf(const CompileInput& input, const CompileOptions& options) const;
+  Reply Call(const std::string& request, const Language& language);
+  std::unique_ptr<Worker> Acquire(const Language& language, std::string* error);
   void Release(std::unique_ptr<Worker> worker);
-  std::unique_ptr<Worker> Spawn(std::string* error);
+  std::unique_ptr<Worker> Spawn(Spawner& spawner, std::string* error);
+  std::unique_ptr<Spawner> StartLanguageSpawner(const Language& language);
   void Retire(std::unique_ptr<Worker> worker, bool kill_first, int* wait_status);
 
   IsolationOptions options_;
-  int spawner_pid_ = -1;
-  int spawner_fd_ = -1;
-  std::mutex spawner_mutex_;
+  std::unique_ptr<Spawner> base_;  // no built-in tables; forks the language spawners
+  std::atomic<bool> has_languages_{false};
 
-  mutable std::mutex mutex_;  // guards everything below
+  mutable std::mutex mutex_;                         // guards everything below
+  std::vector<std::unique_ptr<Spawner>> languages_;  // never shrinks: workers point to them
   std::condition_variable idle_changed_;
   std::vector<std::unique_ptr<Worker>> idle_;
   size_t live_workers_ = 0;
+  std::vector<int> dismissed_;  // killed to make room for another language, reaped at the end
   struct FaultRecord {
     CompileFault fault = CompileFault::kNone;
     std::string message;

@@ -147,12 +147,10 @@ TEST(IsolatedCompiler, WorkersForkedAfterAWarmUpGiveTheSameCode) {
                             "void main() { o = sqrt(texture(t, vec2(0.5))); }\n",
                             Stage::kFragment, SourceKind::kGlsl};
   const CompileInput es{"a.frag", kShader, Stage::kFragment, SourceKind::kGlsl};
-  std::vector<BuiltInTablesKey> keys = BuiltInTablesFor(vulkan, {});
-  for (const BuiltInTablesKey& key : BuiltInTablesFor(es, {})) keys.push_back(key);
   // Keys no shader would give (a tampered request) are skipped, not fatal.
-  keys.push_back({999, false, 2});
-  keys.push_back({450, false, 7});
-  EXPECT_TRUE(pool->WarmUp(keys));
+  const CompilerPool::Language bogus = {{999, false, 2}, {450, false, 7}};
+  EXPECT_EQ(pool->WarmUp({BuiltInTablesFor(vulkan, {}), BuiltInTablesFor(es, {}), bogus}), 3u);
+  EXPECT_EQ(pool->stats().language_spawners, 3u);
   CompileOptions isolated;
   isolated.isolation = pool.get();
   for (const CompileInput& input : {vulkan, es}) {
@@ -162,7 +160,36 @@ TEST(IsolatedCompiler, WorkersForkedAfterAWarmUpGiveTheSameCode) {
     EXPECT_TRUE(warmed.ok) << Messages(warmed.diagnostics);
     EXPECT_EQ(local.spirv, warmed.spirv) << input.path;
   }
-  EXPECT_TRUE(pool->WarmUp({}));
+  // A language already started is not started again.
+  EXPECT_EQ(pool->WarmUp({BuiltInTablesFor(es, {}), {}}), 1u);
+  EXPECT_EQ(pool->stats().language_spawners, 3u);
+}
+
+TEST(IsolatedCompiler, EachLanguageCompilesOnAWorkerForkedWithItsTables) {
+  auto pool = MakePool(20, 1);
+  ASSERT_TRUE(pool);
+  const CompileInput vulkan{"v.frag",
+                            "#version 450\nlayout(location = 0) out vec4 o;\n"
+                            "void main() { o = vec4(0.5); }\n",
+                            Stage::kFragment, SourceKind::kGlsl};
+  const CompileInput es{"a.frag", kShader, Stage::kFragment, SourceKind::kGlsl};
+  const CompileInput desktop{"d.frag",
+                             "#version 330\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n",
+                             Stage::kFragment, SourceKind::kGlsl};
+  ASSERT_EQ(pool->WarmUp({BuiltInTablesFor(vulkan, {}), BuiltInTablesFor(es, {})}), 2u);
+  CompileOptions isolated;
+  isolated.isolation = pool.get();
+  // One worker at most: a run of one language keeps it, a change of language
+  // replaces it with one from that language's spawner.
+  for (const CompileInput* input : {&vulkan, &vulkan, &es, &es, &vulkan}) {
+    const CompiledShader compiled = Compile(*input, isolated);
+    EXPECT_TRUE(compiled.ok) << Messages(compiled.diagnostics);
+    EXPECT_EQ(compiled.spirv, Compile(*input, {}).spirv) << input->path;
+  }
+  EXPECT_EQ(pool->stats().workers_started, 3u);
+  // A language without a spawner takes whichever worker is idle.
+  EXPECT_TRUE(Compile(desktop, isolated).ok);
+  EXPECT_EQ(pool->stats().workers_started, 3u);
 }
 
 TEST(IsolatedCompiler, CrashesAndHangsCostOneInput) {
@@ -212,8 +239,9 @@ TEST(IsolatedCompiler, AnalyzeSourceReportsTheFaultAsTheInputStatus) {
   // The workers that replace the crashed and the hung one are forked with
   // glslang's tables built: ok.frag's compile then fits the 0.5 s limit on a
   // loaded machine too (building them takes about that long under ASan).
-  ASSERT_TRUE(pool->WarmUp(
-      BuiltInTablesFor({"ok.frag", kShader, Stage::kFragment, SourceKind::kGlsl}, {})));
+  ASSERT_EQ(pool->WarmUp(
+                {BuiltInTablesFor({"ok.frag", kShader, Stage::kFragment, SourceKind::kGlsl}, {})}),
+            1u);
   CompileOptions options;
   options.isolation = pool.get();
   EXPECT_EQ(
