@@ -22,6 +22,7 @@
 #include "core/file_io.h"
 #include "core/paths.h"
 #include "core/stage_times.h"
+#include "frontend/glsl_dialect.h"
 #include "frontend/isolated_compiler.h"
 #include "frontend/lifting.h"
 #include "frontend/loop_unrolling.h"
@@ -291,25 +292,6 @@ void ParseInfoLog(const std::string& log, const std::string& main_path, const st
     d.message = ValidUtf8(message);
     out->push_back(std::move(d));
   }
-}
-
-bool LooksLikeVulkanGlsl(const std::string& source) {
-  static const std::regex kVulkan(
-      R"(\bset\s*=|push_constant|subpassInput|gl_VertexIndex|gl_InstanceIndex|constant_id|GL_KHR_vulkan_glsl|GL_EXT_ray_|GL_EXT_scalar_block_layout|GL_EXT_buffer_reference)");
-  return std::regex_search(source, kVulkan);
-}
-
-// True when nothing in an OpenGL GLSL source is what Vulkan GLSL refuses: a
-// non-opaque uniform outside a block, gl_VertexID / gl_InstanceID, atomic
-// counters, subroutines. Such a source compiles to the same code for either
-// client, and is compiled for Vulkan: glslang builds its built-in symbol
-// tables once per (version, client) in a process, at 60-150 ms each, so one
-// client for the shaders that allow it halves that cost on a mixed tree. A
-// source this misjudges fails for Vulkan and is compiled for OpenGL after.
-bool PortableToVulkan(const std::string& source) {
-  static const std::regex kOpenGlOnly(
-      R"(\buniform\s+((lowp|mediump|highp|precise)\s+)*(bool|int|uint|float|double|[biud]?vec[234]|d?mat[234](x[234])?)\b|gl_VertexID|gl_InstanceID|atomic_uint|\bsubroutine\b)");
-  return !std::regex_search(source, kOpenGlOnly);
 }
 
 spv_target_env EnvForVersion(uint32_t version) {
