@@ -118,6 +118,10 @@ std::vector<Param> Params() {
   // Additive issue slots, from 0: fitted on a grid of their own (Candidates).
   p.push_back(SourcedParam("alu.per_shader_slots", Kind::kSlots, false,
                            [](StageModel& s) -> Sourced& { return s.alu.per_shader_slots; }));
+  p.push_back(SourcedParam("alu.indexed_uniform_slots", Kind::kSlots, false,
+                           [](StageModel& s) -> Sourced& { return s.alu.indexed_uniform_slots; }));
+  p.push_back(SourcedParam("alu.complex_issue_slots", Kind::kSlots, false,
+                           [](StageModel& s) -> Sourced& { return s.alu.complex_issue_slots; }));
   p.push_back(
       SourcedParam("texture.alu_slots_per_fetch", Kind::kSlots, false,
                    [](StageModel& s) -> Sourced& { return s.texture.alu_slots_per_fetch; }));

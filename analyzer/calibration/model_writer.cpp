@@ -58,7 +58,8 @@ std::string FitSource(const CalibrationReport& report, const GroupReport& group,
 
 // The numbers a model file may leave out (0 slots); the fit writes them in.
 bool IsSlotsKey(const std::string& key) {
-  return key == "alu.per_shader_slots" || key == "texture.alu_slots_per_fetch";
+  return key == "alu.per_shader_slots" || key == "alu.indexed_uniform_slots" ||
+         key == "alu.complex_issue_slots" || key == "texture.alu_slots_per_fetch";
 }
 
 std::string FitNote(const CalibrationReport& report, const GroupReport& group, const StageFit& fit,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analyses/dependent_chains.h"
+#include "analyses/indexed_uniform_reads.h"
 
 namespace tierlint {
 namespace {
@@ -101,7 +102,15 @@ double IssueSlots(ShaderAnalysis& analysis, uint32_t block, const StageModel& st
       fixed += per_spill *
                std::max(0.0, RegisterPeak(analysis, stage) - stage.registers.file_per_thread.value);
   }
-  return fixed + static_cast<double>(work.fetches.size()) * stage.texture.alu_slots_per_fetch.value;
+  fixed += static_cast<double>(work.fetches.size()) * stage.texture.alu_slots_per_fetch.value;
+  // In-order issue streams that carry more than the arithmetic (ir3): the
+  // address-register moves of indexed uniforms and the complex ops' own slots.
+  if (stage.alu.indexed_uniform_slots.value > 0)
+    fixed += stage.alu.indexed_uniform_slots.value *
+             IndexedUniformComponents(analysis.module(), analysis.entry().blocks[block]);
+  if (stage.alu.complex_issue_slots.value > 0)
+    fixed += stage.alu.complex_issue_slots.value * ComplexOps(work.alu, stage);
+  return fixed;
 }
 
 AluIssue BlockAluIssue(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {

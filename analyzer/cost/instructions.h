@@ -39,7 +39,9 @@ double ComplexOps(const AluByPrecision& alu, const StageModel& stage);
 double RegisterPeak(ShaderAnalysis& analysis, const StageModel& stage,
                     const LivePoint** at = nullptr);
 // Issue slots of a block beside its arithmetic: the per-shader slots and the
-// spill code (entry block) and each fetch's slots in the ALU stream.
+// spill code (entry block), each fetch's slots in the ALU stream, and where
+// the model charges them, the indexed uniform moves and the complex ops' own
+// slots in that stream.
 double IssueSlots(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage);
 AluIssue BlockAluIssue(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage);
 

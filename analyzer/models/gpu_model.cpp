@@ -193,6 +193,8 @@ StageModel ReadStage(const json& j) {
   stage.alu.per_shader_slots = ReadOptionalSlots(alu, "per_shader_slots");
   stage.alu.dependent_alu_slots = ReadOptionalSlots(alu, "dependent_alu_slots");
   stage.alu.dependent_sync_slots = ReadOptionalSlots(alu, "dependent_sync_slots");
+  stage.alu.indexed_uniform_slots = ReadOptionalSlots(alu, "indexed_uniform_slots");
+  stage.alu.complex_issue_slots = ReadOptionalSlots(alu, "complex_issue_slots");
 
   const json& precision = j.at("precision");
   const std::string mode = precision.at("mode").get<std::string>();

@@ -62,6 +62,15 @@ struct StageModel {
     // cannot fill on a dependent chain is nops (analyses/dependent_chains.h).
     // 0 when the file has none: the pipe interlocks, or the count excludes them.
     Sourced dependent_alu_slots, dependent_sync_slots;
+    // Slots per uniform component read through a computed index, in the ALU
+    // stream (ir3: the mova and the relative mov per component,
+    // analyses/indexed_uniform_reads.h); 0 when the file has none.
+    Sourced indexed_uniform_slots;
+    // Slots each complex op takes in the ALU stream on a pipe that issues it
+    // there (ir3's cat4 and the nops before it its operand's delay leaves),
+    // added to the simple issue whatever complex_issue says of the complex
+    // unit's own throughput; 0 when the file has none.
+    Sourced complex_issue_slots;
     bool is_vector() const {
       return organisation == AluOrganisation::kVec4 || organisation == AluOrganisation::kWideVector;
     }

@@ -188,6 +188,12 @@ std::vector<Row> StageRows(const StageModel& stage) {
     rows.push_back(
         SourcedRow("dependent_sync_slots", "alu.dependent_sync_slots", alu.dependent_sync_slots));
   }
+  if (alu.indexed_uniform_slots.value > 0)
+    rows.push_back(SourcedRow("indexed_uniform_slots", "alu.indexed_uniform_slots",
+                              alu.indexed_uniform_slots));
+  if (alu.complex_issue_slots.value > 0)
+    rows.push_back(
+        SourcedRow("complex_issue_slots", "alu.complex_issue_slots", alu.complex_issue_slots));
   if (stage.texture.alu_slots_per_fetch.value > 0)
     rows.push_back(SourcedRow("alu_slots_per_fetch", "texture.alu_slots_per_fetch",
                               stage.texture.alu_slots_per_fetch));

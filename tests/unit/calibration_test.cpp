@@ -273,6 +273,7 @@ TEST(CalibrationFit, RecoversTheNumbersThatGeneratedTheData) {
   start_model.fragment.alu.fp16_simple_per_cycle.value = 1;
   for (Sourced& c : start_model.fragment.alu.complex_cycles) c.value = 1;
   start_model.fragment.alu.per_shader_slots.value = 0;
+  start_model.fragment.alu.complex_issue_slots.value = 0;
   start_model.fragment.alu.dependent_alu_slots.value = 0;
   start_model.fragment.alu.dependent_sync_slots.value = 0;
   start_model.fragment.texture.alu_slots_per_fetch.value = 0;
