@@ -78,6 +78,13 @@ double LongestDependentChain(const ir::Module& module, const ir::Block& block,
     }
     if (!instruction.result) {
       longest = std::max(longest, ready + (issue == Issue::kNone ? 0 : lanes));
+      // A variable written here and read back later in the block (an output
+      // the shader reuses) is a register to the compiler: the load is ready
+      // when the stored value is.
+      if (instruction.opcode == spv::OpStore && instruction.operands.size() >= 2) {
+        auto stored = nodes.find(instruction.operands[1]);
+        if (stored != nodes.end()) nodes[instruction.operands[0]] = stored->second;
+      }
       continue;
     }
     Node node;

@@ -16,7 +16,8 @@
 // component; complex ops and fetches report through sync flags, so waiting
 // for their result costs no slot here; the other lanes of a vector producer
 // fill its consumer's delay (lane 0 of the consumer issues after the
-// producer's last lane). Values from other blocks count as ready.
+// producer's last lane). A load of a variable the block stored before is
+// ready when the stored value is. Values from other blocks count as ready.
 #pragma once
 
 #include "ir/module.h"

@@ -63,5 +63,35 @@ TEST(DependentChains, ADependentChainCostsIr3MoreThanIndependentWork) {
   EXPECT_GT(score(chain, "adreno-3x0"), 8 * 4);  // eight multiplies, 3 delay slots each
 }
 
+// An output written and read back in the block is a register to the
+// compiler: the second multiply waits for the first (bary.f 1, v * 2.0 done
+// at 5, o * 3.0 issues at 8, done 9), not for nothing.
+TEST(DependentChains, StoredOutputReadBackWaitsForItsValue) {
+  const std::string shader =
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in float v;\n"
+      "layout(location=0) out float o;\nlayout(location=1) out float p;\n"
+      "void main() { o = v * 2.0; p = o * 3.0; }\n";
+  EXPECT_EQ(EntryChain(shader, {3, 6}), 9);
+}
+
+// sascha-vulkan ssao/fullscreen.vert: ir3-a330 issues it in 18 slots (7 of
+// them nops: oracle corpus_stats.csv); its work is 7 scalar ops, and the
+// chain through the stored outUV read back (shift, and, convert, multiply-add
+// with the delays between) is what the compiler's count is.
+TEST(DependentChains, FullscreenTriangleVertexShaderIsItsChainOnIr3) {
+  auto models = LoadModels();
+  ASSERT_TRUE(models) << models.error();
+  const std::string shader =
+      "#version 450\nlayout(location = 0) out vec2 outUV;\n"
+      "out gl_PerVertex { vec4 gl_Position; };\nvoid main() {\n"
+      "  outUV = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);\n"
+      "  gl_Position = vec4(outUV * 2.0f - 1.0f, 0.0f, 1.0f);\n}\n";
+  auto input = AnalyzeOk(shader, Stage::kVertex);
+  const GpuModel* model = models->Find("adreno-3x0");
+  ASSERT_NE(model, nullptr);
+  EXPECT_NEAR(ScoreOnModel(*input.analysis, *model, models->budget(model->tier)).instructions.total,
+              18, 0.5);
+}
+
 }  // namespace
 }  // namespace tierlint
