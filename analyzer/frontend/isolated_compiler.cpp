@@ -984,6 +984,8 @@ std::unique_ptr<CompilerPool::Worker> CompilerPool::Spawn(Spawner& spawner, std:
   }
   const int fd = RecvFd(spawner.fd, deadline);
   if (fd < 0) {
+    // Dead, or out of processes: either way its inputs go to the others.
+    if (&spawner != base_.get()) spawner.gone = true;
     *error = "the compile worker spawner could not start a worker";
     return nullptr;
   }

@@ -1,9 +1,14 @@
 // The isolated compiler (frontend/isolated_compiler.h), include cycles, and the
 // SPIR-V reader's bounds checks.
+#include <signal.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "frontend/isolated_compiler.h"
@@ -190,6 +195,37 @@ TEST(IsolatedCompiler, EachLanguageCompilesOnAWorkerForkedWithItsTables) {
   // A language without a spawner takes whichever worker is idle.
   EXPECT_TRUE(Compile(desktop, isolated).ok);
   EXPECT_EQ(pool->stats().workers_started, 3u);
+}
+
+// The processes this thread is the parent of, as Linux lists them (empty
+// when the kernel does not).
+std::set<int> ChildrenOfThisThread() {
+  std::ifstream in("/proc/self/task/" + std::to_string(syscall(SYS_gettid)) + "/children");
+  std::set<int> pids;
+  for (int pid; in >> pid;) pids.insert(pid);
+  return pids;
+}
+
+TEST(IsolatedCompiler, InputsOfALanguageWhoseSpawnerDiedStillCompile) {
+  auto pool = MakePool(20, 1);
+  ASSERT_TRUE(pool);
+  // The pool's first spawner is a child already; the language spawners are
+  // adopted (they greet only once they are), so they are the new ones.
+  const std::set<int> before = ChildrenOfThisThread();
+  if (before.empty()) GTEST_SKIP() << "the kernel does not list a thread's children";
+  const CompileInput es{"a.frag", kShader, Stage::kFragment, SourceKind::kGlsl};
+  ASSERT_EQ(pool->WarmUp({BuiltInTablesFor(es, {})}), 1u);
+  std::vector<int> started;
+  for (int pid : ChildrenOfThisThread())
+    if (!before.count(pid)) started.push_back(pid);
+  ASSERT_EQ(started.size(), 1u);
+  ASSERT_EQ(kill(started[0], SIGKILL), 0);
+  CompileOptions isolated;
+  isolated.isolation = pool.get();
+  const CompiledShader compiled = Compile(es, isolated);
+  EXPECT_TRUE(compiled.ok) << Messages(compiled.diagnostics);
+  EXPECT_EQ(compiled.spirv, Compile(es, {}).spirv);
+  EXPECT_EQ(pool->stats().workers_started, 1u);
 }
 
 TEST(IsolatedCompiler, CrashesAndHangsCostOneInput) {
