@@ -118,19 +118,68 @@ void ParallelFor(size_t count, size_t jobs, const std::function<void(size_t)>& b
   for (std::thread& t : threads) t.join();
 }
 
+// ParallelFor over groups of items that share a cost of switching to them:
+// each thread starts on a group of its own and, when that runs out, moves to
+// the group nobody works on with the most items left (or, when every group has
+// a thread, to the one with the most left), so that the threads switch groups
+// as few times as there are groups. A group's items go in their order.
+void ParallelForGroups(const std::vector<std::vector<size_t>>& groups, size_t jobs,
+                       const std::function<void(size_t)>& body) {
+  size_t count = 0;
+  for (const auto& group : groups) count += group.size();
+  std::mutex mutex;
+  std::vector<size_t> next(groups.size(), 0), workers(groups.size(), 0);
+  // The group to take from next, or groups.size() when every item is taken.
+  const auto choose = [&](size_t current) {
+    if (current < groups.size() && next[current] < groups[current].size()) return current;
+    if (current < groups.size()) --workers[current];
+    size_t best = groups.size();
+    for (size_t g = 0; g < groups.size(); ++g) {
+      const size_t left = groups[g].size() - next[g];
+      if (left == 0) continue;
+      if (best == groups.size() || workers[g] < workers[best] ||
+          (workers[g] == workers[best] && left > groups[best].size() - next[best]))
+        best = g;
+    }
+    if (best < groups.size()) ++workers[best];
+    return best;
+  };
+  const auto drain = [&] {
+    size_t group = groups.size();
+    for (;;) {
+      size_t item;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        group = choose(group);
+        if (group == groups.size()) return;
+        item = groups[group][next[group]++];
+      }
+      body(item);
+    }
+  };
+  const size_t threads_wanted = std::max<size_t>(1, std::min(jobs, count));
+  if (threads_wanted <= 1) {
+    drain();
+    return;
+  }
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < threads_wanted; ++t) threads.emplace_back(drain);
+  for (std::thread& t : threads) t.join();
+}
+
 // Each compile worker would build glslang's built-in tables for the languages
 // of the inputs it gets (60-150 ms each): a spawner per language builds them
 // once, all languages at once, and forks the workers, which share them
-// (frontend/isolated_compiler.h WarmUp). Returns `work` in the order to
-// compile it: a language's files one after another, the most common language
-// first, so that a worker keeps getting inputs its tables serve, and in a
-// language the longest sources first, so that the last inputs of the run are
-// short ones and no thread waits long at the end for another. A cached input
-// is read here too: reading is cheap beside one table.
-std::vector<size_t> WarmUpWorkers(CompilerPool& pool, const std::vector<size_t>& work,
-                                  const std::vector<std::string>& files,
-                                  const std::vector<const LintConfig*>& file_configs,
-                                  const InputOptions& input) {
+// (frontend/isolated_compiler.h WarmUp). Returns `work` grouped by language
+// (ParallelForGroups: a thread that stays in one language keeps a worker its
+// tables serve), the most common language first, and in a language the
+// longest sources first, so that the last inputs of the run are short ones
+// and no thread waits long at the end for another. A cached input is read
+// here too: reading is cheap beside one table.
+std::vector<std::vector<size_t>> WarmUpWorkers(CompilerPool& pool, const std::vector<size_t>& work,
+                                               const std::vector<std::string>& files,
+                                               const std::vector<const LintConfig*>& file_configs,
+                                               const InputOptions& input) {
   const StageTimer timer(RunStage::kWarmUp);
   struct Sized {
     size_t bytes, index;
@@ -155,11 +204,12 @@ std::vector<size_t> WarmUpWorkers(CompilerPool& pool, const std::vector<size_t>&
   std::stable_sort(groups.begin(), groups.end(),
                    [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
   std::vector<CompilerPool::Language> languages;
-  std::vector<size_t> order;
+  std::vector<std::vector<size_t>> order;
   for (auto& [language, inputs] : groups) {
     languages.push_back(language);
     std::sort(inputs.begin(), inputs.end());
-    for (const Sized& s : inputs) order.push_back(s.index);
+    order.emplace_back();
+    for (const Sized& s : inputs) order.back().push_back(s.index);
   }
   pool.WarmUp(languages);
   return order;
@@ -326,11 +376,11 @@ RunResult Run(const RunOptions& options, const ModelSet& models,
   });
   std::sort(misses.begin(), misses.end());
 
+  std::vector<std::vector<size_t>> miss_groups = {misses};
   if (options.jobs > 1 && misses.size() > 1 && options.input.compile.isolation)
-    misses =
+    miss_groups =
         WarmUpWorkers(*options.input.compile.isolation, misses, files, file_configs, options.input);
-  ParallelFor(misses.size(), options.jobs, [&](size_t m) {
-    const size_t i = misses[m];
+  ParallelForGroups(miss_groups, options.jobs, [&](size_t i) {
     {
       const StageTimer timer(RunStage::kAnalysisAndScore);
       results[i] =

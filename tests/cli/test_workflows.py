@@ -159,6 +159,28 @@ check(a["inputs"][0]["profile"]["longest"]["alu"]["by_op"]["exp"] == 0 and
 one = run("lint", "shaders", "--format", "json", "--fail-on", "never", "--no-cache", "-j", "1")[1]
 two = run("lint", "shaders", "--format", "json", "--fail-on", "never", "--no-cache", "-j", "2")[1]
 check(one == two, "--jobs 1 and --jobs 2 print the same bytes")
+# Inputs in several languages (each its own compile-worker spawner and
+# built-in tables at -j2 and up), with a compile error and an unreadable
+# file among them: every job count prints the same bytes.
+mixed = os.path.join(tmp, "mixed")
+bodies = {
+    "v{}.frag": "#version 450\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 o;\n"
+                "layout(set = 0, binding = 0) uniform sampler2D t;\n"
+                "void main() {{ o = pow(texture(t, uv * {}.0), vec4(2.2)); }}\n",
+    "e{}.frag": "#version 310 es\nprecision mediump float;\nin vec2 uv;\nout vec4 o;\n"
+                "uniform sampler2D t;\nvoid main() {{ o = exp2(texture(t, uv) * {}.0); }}\n",
+    "g{}.frag": "#version 100\nprecision mediump float;\nvarying vec2 uv;\nuniform sampler2D t;\n"
+                "void main() {{ gl_FragColor = texture2D(t, uv) * {}.0; }}\n",
+    "d{}.vert": "#version 330\nin vec3 p;\nuniform mat4 m;\n"
+                "void main() {{ gl_Position = m * vec4(p * {}.0, 1.0); }}\n",
+}
+for k in range(4):
+    for name, body in bodies.items():
+        write(os.path.join(mixed, name.format(k)), body.format(k + 1))
+write(os.path.join(mixed, "broken.frag"), "#version 450\nvoid main() { x = 1.0; }\n")
+outs = [run("analyze", mixed, "--format", "json", "--no-cache", "-j", str(j))[1] for j in (1, 2, 3)]
+check(outs[0] == outs[1] == outs[2] and len(json.loads(outs[0])["inputs"]) == 17,
+      "a tree of four languages prints the same bytes at -j1, -j2 and -j3")
 shards = []
 for k in (1, 2, 3):
     path = os.path.join(tmp, f"shard{k}.json")
