@@ -159,6 +159,7 @@ AluWork OpCounts::ArithmeticWork(const ir::Instruction& instruction,
                                  const OpCostEntry& entry) const {
   const uint32_t result_n = module_.ComponentCount(instruction.type);
   AluWork work = ComponentWork(instruction, entry, result_n);
+  if (BasisComponents(instruction, entry) == 1) work.single_lane_vector = work.vector;
   const ir::Type* type = module_.type(instruction.type);
   if (!type || type->kind != ir::TypeKind::kVector || result_n > 64) return work;
   // Only what is component-wise in the result shrinks with it: reductions
@@ -172,6 +173,7 @@ AluWork OpCounts::ArithmeticWork(const ir::Instruction& instruction,
   // 0 = unknown or unused (dead code that spirv-opt left): no claim either way.
   if (used == 0 || used >= result_n) return work;
   const AluWork live = ComponentWork(instruction, entry, used);
+  if (used == 1) work.single_lane_vector = live.vector;
   work.dead_simple = std::max(0.0, work.simple - live.simple);
   work.dead_fused_simple = std::max(0.0, work.fused_simple - live.fused_simple);
   const std::array<double, kComplexOpCount> live_complex =
@@ -179,6 +181,16 @@ AluWork OpCounts::ArithmeticWork(const ir::Instruction& instruction,
   for (size_t k = 0; k < kComplexOpCount; ++k)
     work.dead_complex[k] = std::max(0.0, work.complex[k] - live_complex[k]);
   return work;
+}
+
+uint32_t OpCounts::BasisComponents(const ir::Instruction& instruction,
+                                   const OpCostEntry& entry) const {
+  if (entry.basis != OpCostEntry::Basis::kOperand || instruction.operands.empty())
+    return module_.ComponentCount(instruction.type);
+  const ir::Id basis = instruction.operands[0];
+  if (const ir::Instruction* d = module_.def(basis)) return module_.ComponentCount(d->type);
+  if (const ir::Constant* c = module_.constant(basis)) return module_.ComponentCount(c->type);
+  return 1;
 }
 
 std::array<double, kComplexOpCount> OpCounts::LaneComplex(const ir::Instruction& instruction,

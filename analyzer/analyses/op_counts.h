@@ -123,6 +123,9 @@ class OpCounts {
                         uint32_t block);
   Precision PrecisionOf(const ir::Instruction& instruction) const;
   AluWork ArithmeticWork(const ir::Instruction& instruction, const OpCostEntry& entry) const;
+  // The component count the entry's n is taken from (the result's, or the
+  // first operand's for kOperand rows): 1 = a scalar op.
+  uint32_t BasisComponents(const ir::Instruction& instruction, const OpCostEntry& entry) const;
   // The work of the instruction computing `result_n` components of its result.
   AluWork ComponentWork(const ir::Instruction& instruction, const OpCostEntry& entry,
                         uint32_t result_n) const;

@@ -440,6 +440,7 @@ AluWork& AluWork::operator+=(const AluWork& other) {
   fused_vector += other.fused_vector;
   dead_simple += other.dead_simple;
   dead_fused_simple += other.dead_fused_simple;
+  single_lane_vector += other.single_lane_vector;
   for (size_t i = 0; i < kComplexOpCount; ++i) {
     complex[i] += other.complex[i];
     dead_complex[i] += other.dead_complex[i];
@@ -455,6 +456,7 @@ AluWork AluWork::operator*(double factor) const {
   out.fused_vector *= factor;
   out.dead_simple *= factor;
   out.dead_fused_simple *= factor;
+  out.single_lane_vector *= factor;
   for (double& c : out.complex) c *= factor;
   for (double& c : out.dead_complex) c *= factor;
   return out;

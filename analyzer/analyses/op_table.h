@@ -48,6 +48,11 @@ struct AluWork {
   double dead_simple = 0;
   double dead_fused_simple = 0;
   std::array<double, kComplexOpCount> dead_complex{};
+  // Of `vector`, the instructions that compute one live component (a scalar
+  // op, or a vector op of which one component is read). A VLIW bundle with
+  // scalar units beside its vector units (Midgard) issues these more densely
+  // than vector-wide ones (alu.single_lane_per_cycle).
+  double single_lane_vector = 0;
 
   double complex_total() const;
   AluWork& operator+=(const AluWork& other);

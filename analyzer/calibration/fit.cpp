@@ -121,6 +121,8 @@ std::vector<Param> Params() {
   p.push_back(
       SourcedParam("texture.alu_slots_per_fetch", Kind::kSlots, false,
                    [](StageModel& s) -> Sourced& { return s.texture.alu_slots_per_fetch; }));
+  p.push_back(SourcedParam("alu.single_lane_per_cycle", Kind::kRate, false,
+                           [](StageModel& s) -> Sourced& { return s.alu.single_lane_per_cycle; }));
   p.push_back(SourcedParam("pipe_overlap", Kind::kFraction, false,
                            [](StageModel& s) -> Sourced& { return s.pipe_overlap; }));
   p.push_back(

@@ -45,7 +45,14 @@ double SimpleInstructions(const AluByPrecision& alu, const StageModel& stage) {
     if (!stage.alu.fused_mad)
       issued += stage.alu.is_vector() ? work.fused_vector
                                       : work.fused_simple - (drop ? work.dead_fused_simple : 0);
-    issued_total += issued / Positive(SimpleRate(static_cast<Precision>(p), stage));
+    // One-lane instructions fill the scalar units of a VLIW word beside the
+    // vector ones (or ride in a vector unit's spare lanes), so they issue at
+    // their own, denser rate; every precision alike (a scalar unit packs no
+    // FP16 pair).
+    const double single_rate = stage.alu.single_lane_per_cycle.value;
+    const double single = stage.alu.is_vector() && single_rate > 0 ? work.single_lane_vector : 0;
+    issued_total += (issued - single) / Positive(SimpleRate(static_cast<Precision>(p), stage)) +
+                    single / Positive(single_rate);
   }
   return issued_total;
 }

@@ -193,6 +193,7 @@ StageModel ReadStage(const json& j) {
   stage.alu.per_shader_slots = ReadOptionalSlots(alu, "per_shader_slots");
   stage.alu.dependent_alu_slots = ReadOptionalSlots(alu, "dependent_alu_slots");
   stage.alu.dependent_sync_slots = ReadOptionalSlots(alu, "dependent_sync_slots");
+  stage.alu.single_lane_per_cycle = ReadOptionalSlots(alu, "single_lane_per_cycle");
 
   const json& precision = j.at("precision");
   const std::string mode = precision.at("mode").get<std::string>();

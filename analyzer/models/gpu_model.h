@@ -62,6 +62,10 @@ struct StageModel {
     // cannot fill on a dependent chain is nops (analyses/dependent_chains.h).
     // 0 when the file has none: the pipe interlocks, or the count excludes them.
     Sourced dependent_alu_slots, dependent_sync_slots;
+    // VLIW words with scalar units beside the vector ones (Midgard): vector
+    // instructions of one live component per cycle (AluWork::single_lane_vector);
+    // 0 when the file has none: they issue at simple_per_cycle.
+    Sourced single_lane_per_cycle;
     bool is_vector() const {
       return organisation == AluOrganisation::kVec4 || organisation == AluOrganisation::kWideVector;
     }

@@ -188,6 +188,9 @@ std::vector<Row> StageRows(const StageModel& stage) {
     rows.push_back(
         SourcedRow("dependent_sync_slots", "alu.dependent_sync_slots", alu.dependent_sync_slots));
   }
+  if (alu.single_lane_per_cycle.value > 0)
+    rows.push_back(SourcedRow("single_lane_per_cycle", "alu.single_lane_per_cycle",
+                              alu.single_lane_per_cycle));
   if (stage.texture.alu_slots_per_fetch.value > 0)
     rows.push_back(SourcedRow("alu_slots_per_fetch", "texture.alu_slots_per_fetch",
                               stage.texture.alu_slots_per_fetch));

@@ -162,6 +162,31 @@ TEST_F(Instructions, CyclesAndLinesFollowFromInstructions) {
 // every shader, whatever their cores and clocks, or a user comparing a T628
 // report with malioc's per-thread figure reads a number the T760 would not
 // give for the same code.
+// Midgard's bundle carries scalar units (sadd, smul) beside its vector units,
+// so four independent scalar multiplies take fewer bundles than four vec4
+// multiplies (alu.single_lane_per_cycle against simple_per_cycle); without the
+// field both are four vector instructions at one rate.
+TEST_F(Instructions, OneLaneOpsIssueAtTheScalarUnitsRate) {
+  const std::string preamble =
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\n"
+      "layout(location=0) out vec4 o;\nvoid main() {\n";
+  AnalyzedInput scalar_keep, vector_keep;
+  const GpuScore scalar =
+      Score(preamble + "  o = vec4(v.x * v.y, v.y * v.z, v.z * v.w, v.w * v.x);\n}\n", "mali-t760",
+            &scalar_keep);
+  const GpuScore vector = Score(preamble + "  o = v * v.yzwx * v.zwxy * v.wxyz * v.xzyw;\n}\n",
+                                "mali-t760", &vector_keep);
+  const StageModel& stage = models_->Find("mali-t760")->stage(Stage::kFragment);
+  ASSERT_GT(stage.alu.single_lane_per_cycle.value, stage.alu.simple_per_cycle.value);
+  EXPECT_NEAR(vector.instructions.total - scalar.instructions.total,
+              4 / stage.alu.simple_per_cycle.value - 4 / stage.alu.single_lane_per_cycle.value,
+              1e-3);
+  StageModel one_rate = stage;
+  one_rate.alu.single_lane_per_cycle.value = 0;
+  EXPECT_DOUBLE_EQ(SimpleInstructions(scalar_keep.analysis->profile().longest.alu, one_rate),
+                   SimpleInstructions(vector_keep.analysis->profile().longest.alu, one_rate));
+}
+
 TEST_F(Instructions, ModelsOfOneArchitectureAndUnitAgreePerThread) {
   const struct {
     Stage stage;

@@ -198,6 +198,19 @@ TEST(OpCounts, DeadComponentsAreMarked) {
   EXPECT_EQ(sum.dead_simple, 2);  // the y * log2(x) multiplies of .z and .w
 }
 
+// An instruction with one live component is a one-lane vector instruction
+// (AluWork::single_lane_vector): a scalar op, and a vec4 op of which only .x is
+// read. A dot product works on its vec3 operands, and a vec4 op read in two
+// components is vector-wide.
+TEST(OpCounts, OneLaneInstructionsAreMarked) {
+  auto input = AnalyzeOk(Frag("uniform vec4 a;",
+                              "float s = v.x * a.y;\nvec4 w = v * a;\nvec4 q = v + a;\n"
+                              "o = vec4(s * dot(v.xyz, a.xyz), w.x, q.xy);"));
+  const AluWork sum = input.analysis->profile().longest.alu.Sum();
+  EXPECT_EQ(sum.vector, 5);              // s, dot, s * dot, w, q
+  EXPECT_EQ(sum.single_lane_vector, 3);  // s, s * dot, w (read as w.x)
+}
+
 // Short constant-trip loops are unrolled and folded as driver compilers do: the
 // loop costs what the same code written out by hand costs (no counter, compare,
 // branch or int-to-float conversion per iteration).
