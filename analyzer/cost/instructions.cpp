@@ -91,7 +91,9 @@ double RegisterPeak(ShaderAnalysis& analysis, const StageModel& stage, const Liv
       },
       &peak);
   if (at) *at = point;
-  return peak;
+  // A compiler that reserves registers for the output write reports them even
+  // for a shader with nothing live.
+  return std::max(peak, stage.registers.minimum.value);
 }
 
 double IssueSlots(ShaderAnalysis& analysis, uint32_t block, const StageModel& stage) {

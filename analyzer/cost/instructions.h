@@ -34,8 +34,9 @@ double ComplexInstructions(const AluByPrecision& alu, const StageModel& stage);
 // without those of dead components where the compiler drops them (ir3 `cat4`).
 double ComplexOps(const AluByPrecision& alu, const StageModel& stage);
 // The register peak in the model's units (vec4 or scalar registers, FP16
-// packed per registers.fp16_per_register); `at`, when given, is set to the
-// program point of the peak (null when the shader has none).
+// packed per registers.fp16_per_register), at least registers.minimum; `at`,
+// when given, is set to the program point of the peak (null when the shader
+// has none).
 double RegisterPeak(ShaderAnalysis& analysis, const StageModel& stage,
                     const LivePoint** at = nullptr);
 // Issue slots of a block beside its arithmetic: the per-shader slots and the

@@ -237,6 +237,7 @@ StageModel ReadStage(const json& j) {
   stage.registers.spill = registers.value("spill", "memory");
   stage.registers.spill_slots_per_register =
       ReadOptionalSlots(registers, "spill_slots_per_register");
+  stage.registers.minimum = ReadOptionalSlots(registers, "minimum");
   stage.instructions = ReadInstructions(j, stage);
   return stage;
 }

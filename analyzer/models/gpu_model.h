@@ -96,6 +96,9 @@ struct StageModel {
     // Issue slots per thread the spill code costs per register of the peak
     // above file_per_thread (stores and reloads); 0 when the file has none.
     Sourced spill_slots_per_register;
+    // Registers every thread of the stage holds whatever it computes; the
+    // peak is at least this (0 when the file has none).
+    Sourced minimum;
   } registers;
   // What gpus[].instructions and gpus[].registers.peak count on this GPU
   // ("instructions" in the model file; estimated issue slots when absent).

@@ -228,6 +228,8 @@ std::vector<Row> StageRows(const StageModel& stage) {
   if (regs.spill_slots_per_register.value > 0)
     rows.push_back(SourcedRow("spill_slots_per_register", "registers.spill_slots_per_register",
                               regs.spill_slots_per_register));
+  if (regs.minimum.value > 0)
+    rows.push_back(SourcedRow("registers_minimum", "registers.minimum", regs.minimum));
   return rows;
 }
 

@@ -187,6 +187,23 @@ TEST_F(Instructions, OneLaneOpsIssueAtTheScalarUnitsRate) {
                    SimpleInstructions(vector_keep.analysis->profile().longest.alu, one_rate));
 }
 
+// raylib's outline_hull.fs writes a constant colour: nothing is live, but
+// Midgard reports 2 work registers (as for every fragment shader in
+// shared/calibration), so the model's peak is its registers.minimum.
+TEST_F(Instructions, RegisterPeakIsAtLeastTheModelsMinimum) {
+  AnalyzedInput keep;
+  const std::string constant =
+      "#version 100\nprecision mediump float;\nvoid main() {\n"
+      "  gl_FragColor = vec4(1.0, 0.0, 0.0, 1.0);\n}\n";
+  const GpuScore midgard = Score(constant, "mali-t760", &keep);
+  const StageModel& stage = models_->Find("mali-t760")->stage(Stage::kFragment);
+  ASSERT_GT(stage.registers.minimum.value, 0);
+  EXPECT_EQ(midgard.registers, stage.registers.minimum.value);
+  StageModel no_floor = stage;
+  no_floor.registers.minimum.value = 0;
+  EXPECT_LT(RegisterPeak(*keep.analysis, no_floor), stage.registers.minimum.value);
+}
+
 TEST_F(Instructions, ModelsOfOneArchitectureAndUnitAgreePerThread) {
   const struct {
     Stage stage;
