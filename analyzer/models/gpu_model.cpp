@@ -195,6 +195,7 @@ StageModel ReadStage(const json& j) {
   stage.alu.dependent_sync_slots = ReadOptionalSlots(alu, "dependent_sync_slots");
   stage.alu.indexed_uniform_slots = ReadOptionalSlots(alu, "indexed_uniform_slots");
   stage.alu.complex_issue_slots = ReadOptionalSlots(alu, "complex_issue_slots");
+  stage.alu.single_lane_per_cycle = ReadOptionalSlots(alu, "single_lane_per_cycle");
 
   const json& precision = j.at("precision");
   const std::string mode = precision.at("mode").get<std::string>();
@@ -238,6 +239,7 @@ StageModel ReadStage(const json& j) {
   stage.registers.spill = registers.value("spill", "memory");
   stage.registers.spill_slots_per_register =
       ReadOptionalSlots(registers, "spill_slots_per_register");
+  stage.registers.minimum = ReadOptionalSlots(registers, "minimum");
   stage.instructions = ReadInstructions(j, stage);
   return stage;
 }

@@ -71,6 +71,10 @@ struct StageModel {
     // added to the simple issue whatever complex_issue says of the complex
     // unit's own throughput; 0 when the file has none.
     Sourced complex_issue_slots;
+    // VLIW words with scalar units beside the vector ones (Midgard): vector
+    // instructions of one live component per cycle (AluWork::single_lane_vector);
+    // 0 when the file has none: they issue at simple_per_cycle.
+    Sourced single_lane_per_cycle;
     bool is_vector() const {
       return organisation == AluOrganisation::kVec4 || organisation == AluOrganisation::kWideVector;
     }
@@ -101,6 +105,9 @@ struct StageModel {
     // Issue slots per thread the spill code costs per register of the peak
     // above file_per_thread (stores and reloads); 0 when the file has none.
     Sourced spill_slots_per_register;
+    // Registers every thread of the stage holds whatever it computes; the
+    // peak is at least this (0 when the file has none).
+    Sourced minimum;
   } registers;
   // What gpus[].instructions and gpus[].registers.peak count on this GPU
   // ("instructions" in the model file; estimated issue slots when absent).

@@ -194,6 +194,9 @@ std::vector<Row> StageRows(const StageModel& stage) {
   if (alu.complex_issue_slots.value > 0)
     rows.push_back(
         SourcedRow("complex_issue_slots", "alu.complex_issue_slots", alu.complex_issue_slots));
+  if (alu.single_lane_per_cycle.value > 0)
+    rows.push_back(SourcedRow("single_lane_per_cycle", "alu.single_lane_per_cycle",
+                              alu.single_lane_per_cycle));
   if (stage.texture.alu_slots_per_fetch.value > 0)
     rows.push_back(SourcedRow("alu_slots_per_fetch", "texture.alu_slots_per_fetch",
                               stage.texture.alu_slots_per_fetch));
@@ -231,6 +234,8 @@ std::vector<Row> StageRows(const StageModel& stage) {
   if (regs.spill_slots_per_register.value > 0)
     rows.push_back(SourcedRow("spill_slots_per_register", "registers.spill_slots_per_register",
                               regs.spill_slots_per_register));
+  if (regs.minimum.value > 0)
+    rows.push_back(SourcedRow("registers_minimum", "registers.minimum", regs.minimum));
   return rows;
 }
 
