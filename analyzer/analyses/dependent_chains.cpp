@@ -16,6 +16,41 @@ struct Node {
   bool alu = false;  // its result comes from the ALU (needs delay slots)
 };
 
+uint32_t OperandComponents(const ir::Module& module, const ir::Instruction& instruction) {
+  if (instruction.operands.empty()) return 1;
+  const ir::Id id = instruction.operands[0];
+  if (const ir::Instruction* def = module.def(id)) return module.ComponentCount(def->type);
+  if (const ir::Constant* c = module.constant(id)) return module.ComponentCount(c->type);
+  return 1;
+}
+
+// Slots from an expansion's first issue to its last: each ALU step waits for
+// the one before (the delay less the lanes it issues itself), a complex op
+// waits for its ALU operand and its result reports through a sync flag.
+// Steps of a reduction (the dot inside length, normalize, reflect) are
+// scalar: one lane each.
+double ExpansionSlots(const OpCostEntry& entry, double steps_before, double steps_after,
+                      bool reduction, double lanes, const ChainDelays& delays) {
+  const auto wait = [&](double delay, double issued) {
+    return std::max(0.0, delay - (issued - 1));
+  };
+  const double before_lanes = reduction ? 1 : lanes;
+  double slots = 0;
+  for (int step = 0; step < static_cast<int>(steps_before); ++step) {
+    if (step > 0) slots += wait(delays.alu_to_alu, before_lanes);
+    slots += before_lanes;
+  }
+  if (entry.complex_a != ComplexOp::kCount && entry.chain_waits_for_complex) {
+    if (steps_before > 0) slots += wait(delays.alu_to_sync, before_lanes);
+    slots += 1;
+  }
+  for (int step = 0; step < static_cast<int>(steps_after); ++step) {
+    if (step > 0) slots += wait(delays.alu_to_alu, lanes);
+    slots += lanes;
+  }
+  return slots;
+}
+
 }  // namespace
 
 double LongestDependentChain(const ir::Module& module, const ir::Block& block,
@@ -27,15 +62,27 @@ double LongestDependentChain(const ir::Module& module, const ir::Block& block,
     Issue issue = Issue::kNone;
     double lanes = std::max(1u, module.ComponentCount(instruction.type));
     bool alu_result = false;
+    // Multi-step expansions (dot, normalize, mix ...): their own dependent
+    // ALU steps before and after the complex op, beyond the first slot.
+    double steps_before = 0, steps_after = 0;
+    bool reduction = false;
     switch (entry.category) {
-      case OpCategory::kArithmetic:
-        if (entry.complex_a != ComplexOp::kCount) {
-          issue = Issue::kSync;
+      case OpCategory::kArithmetic: {
+        const double n = entry.basis == OpCostEntry::Basis::kOperand
+                             ? OperandComponents(module, instruction)
+                             : lanes;
+        steps_before = ChainStepsBefore(entry, static_cast<uint32_t>(n));
+        steps_after = entry.chain_steps_after_complex;
+        reduction = entry.chain_steps_per_n > 0;
+        if (entry.complex_a != ComplexOp::kCount && entry.chain_waits_for_complex) {
+          issue = steps_before > 0 ? Issue::kAlu : Issue::kSync;
+          alu_result = steps_after > 0;
         } else {
           issue = Issue::kAlu;
           alu_result = true;
         }
         break;
+      }
       case OpCategory::kTexture:
         issue = Issue::kSync;
         lanes = 1;
@@ -92,6 +139,11 @@ double LongestDependentChain(const ir::Module& module, const ir::Block& block,
       node.done = ready;
       node.alu = from_alu;
       node.lanes = 1;
+    } else if (steps_before > 0 || steps_after > 0) {
+      node.done =
+          ready + ExpansionSlots(entry, steps_before, steps_after, reduction, lanes, delays);
+      node.alu = alu_result;
+      node.lanes = alu_result && steps_after == 0 && reduction ? 1 : lanes;
     } else {
       node.done = ready + lanes;
       node.alu = alu_result;

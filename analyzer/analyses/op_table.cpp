@@ -40,6 +40,22 @@ OpCostEntry WithComplex(OpCostEntry e, ComplexOp a, float a_per_n, float a_fixed
   e.complex_b = b;
   e.complex_b_per_n = b_per_n;
   e.complex_b_fixed = b_fixed;
+  // The chain waits for the complex op itself; a row with ALU steps around
+  // it says so with Steps().
+  e.chain_steps_fixed = 0;
+  return e;
+}
+
+// The dependent steps of a multi-step expansion (OpCostEntry::chain_steps_*).
+OpCostEntry Steps(OpCostEntry e, float per_n, float fixed, float after_complex = 0) {
+  e.chain_steps_per_n = per_n;
+  e.chain_steps_fixed = fixed;
+  e.chain_steps_after_complex = after_complex;
+  return e;
+}
+
+OpCostEntry OffPathComplex(OpCostEntry e) {
+  e.chain_waits_for_complex = false;
   return e;
 }
 
@@ -131,7 +147,7 @@ const std::unordered_map<uint32_t, OpCostEntry>& CoreTable() {
        WithComplex(PerComponent("fdiv"), ComplexOp::kRcp, 1) | kComponentWise | kDividend},
       {spv::OpFRem, WithComplex(PerComponent("frem", 3), ComplexOp::kRcp, 1) | kComponentWise},
       {spv::OpFMod, WithComplex(PerComponent("fmod", 3), ComplexOp::kRcp, 1) | kComponentWise},
-      {spv::OpDot, OnOperand(PerComponent("dot")) | kCarriesError | kBilinear},
+      {spv::OpDot, Steps(OnOperand(PerComponent("dot")), 1, 0) | kCarriesError | kBilinear},
       // Matrix shapes are expanded by op counting (they need both operand sizes).
       {spv::OpMatrixTimesVector, PerComponent("mat_x_vec") | kBilinear},
       {spv::OpVectorTimesMatrix, PerComponent("vec_x_mat") | kBilinear},
@@ -347,12 +363,13 @@ const std::unordered_map<uint32_t, OpCostEntry>& Std450Table() {
       {GLSLstd450NClamp, PerComponent("clamp", 2, 2) | kComponentWise | kLanePackable |
                              kAddsNoRounding | kCarriesError},
       // mix(a, b, t) = a + t * (b - a): a subtract and a MAD.
-      {GLSLstd450FMix, PerComponent("mix", 2, 2) | kComponentWise | kLanePackable},
-      {GLSLstd450IMix, PerComponent("mix", 2, 2) | kComponentWise},
+      {GLSLstd450FMix, Steps(PerComponent("mix", 2, 2), 0, 2) | kComponentWise | kLanePackable},
+      {GLSLstd450IMix, Steps(PerComponent("mix", 2, 2), 0, 2) | kComponentWise},
       {GLSLstd450Step, PerComponent("step") | kComponentWise | kLanePackable},
       // smoothstep: t = saturate((x - e0) * rcp(e1 - e0)); t * t * (3 - 2t).
       {GLSLstd450SmoothStep,
-       WithComplex(PerComponent("smoothstep", 5), R::kRcp, 1) | kComponentWise},
+       OffPathComplex(Steps(WithComplex(PerComponent("smoothstep", 5), R::kRcp, 1), 0, 4)) |
+           kComponentWise},
       {GLSLstd450Fma,
        PerComponent("fma") | kComponentWise | kLanePackable | kCarriesError | kBilinear},
       {GLSLstd450Frexp, PerComponent("frexp", 2)},
@@ -371,16 +388,19 @@ const std::unordered_map<uint32_t, OpCostEntry>& Std450Table() {
       {GLSLstd450UnpackUnorm4x8, PerComponent("unpack", 2)},
       {GLSLstd450UnpackDouble2x32, Free("unpack_double")},
       // length = sqrt(dot(v, v)); distance = length(a - b).
-      {GLSLstd450Length, WithComplex(OnOperand(PerComponent("length")), R::kSqrt, 0, 1)},
-      {GLSLstd450Distance, WithComplex(OnOperand(PerComponent("distance", 2, 2)), R::kSqrt, 0, 1)},
+      {GLSLstd450Length,
+       Steps(WithComplex(OnOperand(PerComponent("length")), R::kSqrt, 0, 1), 1, 0)},
+      {GLSLstd450Distance,
+       Steps(WithComplex(OnOperand(PerComponent("distance", 2, 2)), R::kSqrt, 0, 1), 1, 1)},
       // cross: three multiplies and three multiply-subtracts (2 vector instructions).
-      {GLSLstd450Cross, PerComponent("cross", 2, 2) | kBilinear},
+      {GLSLstd450Cross, Steps(PerComponent("cross", 2, 2), 0, 2) | kBilinear},
       // normalize = v * rsq(dot(v, v)): dot + mul per component, one rsq.
-      {GLSLstd450Normalize, WithComplex(PerComponent("normalize", 2, 2), R::kRsq, 0, 1)},
+      {GLSLstd450Normalize,
+       Steps(WithComplex(PerComponent("normalize", 2, 2), R::kRsq, 0, 1), 1, 0, 1)},
       // faceforward = dot(Nref, I) < 0 ? N : -N.
-      {GLSLstd450FaceForward, OnOperand(PerComponent("faceforward", 2, 2), 1)},
+      {GLSLstd450FaceForward, Steps(OnOperand(PerComponent("faceforward", 2, 2), 1), 1, 2)},
       // reflect = I - 2 * dot(N, I) * N: dot, a scalar mul, a MAD per component.
-      {GLSLstd450Reflect, OnOperand(PerComponent("reflect", 2, 2), 1)},
+      {GLSLstd450Reflect, Steps(OnOperand(PerComponent("reflect", 2, 2), 1), 1, 2)},
       // refract: two dots, a handful of scalar ops and one sqrt.
       {GLSLstd450Refract, WithComplex(OnOperand(PerComponent("refract", 3, 3), 6), R::kSqrt, 0, 1)},
       {GLSLstd450FindILsb, PerComponent("findlsb", 2) | kComponentWise},
@@ -492,6 +512,10 @@ const ConstantPowFold* FindConstantPowFold(std::optional<double> base,
     if (operand && *operand == fold.value) return &fold;
   }
   return nullptr;
+}
+
+double ChainStepsBefore(const OpCostEntry& entry, uint32_t n) {
+  return entry.chain_steps_per_n * n + entry.chain_steps_fixed;
 }
 
 AluWork ExpandWork(const OpCostEntry& entry, uint32_t n) {

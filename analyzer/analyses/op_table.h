@@ -68,6 +68,18 @@ struct OpCostEntry {
   ComplexOp complex_b = ComplexOp::kCount;
   float complex_b_per_n = 0, complex_b_fixed = 0;
   float vector_per_chunk = 0;  // vector instructions per 4 components of the basis
+  // How many of the expansion's ALU steps wait one for the other on a scalar
+  // pipe (per n of the basis, plus fixed), before its complex op if it has
+  // one, and after it: dot(a, b) of vec3 is mul, mad, mad (3 steps);
+  // normalize is the dot's steps, the rsq, then one multiply. Independent
+  // steps of one expansion (t * t beside 3 - 2t in smoothstep) are not
+  // counted. Read by the dependent-chain analysis.
+  float chain_steps_per_n = 0, chain_steps_fixed = 1;
+  float chain_steps_after_complex = 0;
+  // False where the complex op works on operands off the chain's path
+  // (smoothstep's rcp(e1 - e0): the edges, usually constants), so the chain
+  // is the ALU steps alone.
+  bool chain_waits_for_complex = true;
 
   // Properties of the operation that analyses and rules read instead of
   // keeping their own opcode lists.
@@ -106,6 +118,10 @@ const OpCostEntry& LookupGlslStd450(uint32_t ext_opcode);
 
 // The table row that applies to an instruction of `module` (core or extended).
 const OpCostEntry& EntryFor(const ir::Module& module, const ir::Instruction& instruction);
+
+// The dependent ALU steps of an instruction's expansion before its complex op
+// (or all of them for an op without one), for `n` components of the basis.
+double ChainStepsBefore(const OpCostEntry& entry, uint32_t n);
 
 // The work of one instruction from its row, before the context-dependent
 // adjustments (shared divisors, fused MADs, matrix shapes) that op counting makes.

@@ -93,5 +93,39 @@ TEST(DependentChains, FullscreenTriangleVertexShaderIsItsChainOnIr3) {
               18, 0.5);
 }
 
+// A built-in that expands into dependent steps is that many links of the
+// chain, not one: ir3 has no dot instruction, dot(n, n) of a vec3 is mul,
+// mad, mad, each waiting for the one before. bary.f n (3 slots, done 3), the
+// mul after 3 - 2 (the y, z lanes filled two), then 1 + 3 + 1 + 3 + 1: 13.
+TEST(DependentChains, DotIsItsMultiplyAddStepsInTheChain) {
+  const std::string shader =
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in vec3 n;\n"
+      "layout(location=0) out vec4 o;\nvoid main() { o = vec4(dot(n, n)); }\n";
+  EXPECT_EQ(EntryChain(shader, {3, 6}), 13);
+  EXPECT_EQ(EntryChain(shader, {0, 0}), 6);  // bary.f x3, mul, mad, mad
+}
+
+// normalize = the dot's 3 steps (done 13, as above), the rsq after the
+// ALU-to-sync delay (6 slots, issues at 19, done 20), then the multiply of
+// the 3 components, which waits for the sync flag only: done 23.
+TEST(DependentChains, NormalizeIsDotThenRsqThenMultiply) {
+  const std::string shader =
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in vec3 n;\n"
+      "layout(location=0) out vec4 o;\nvoid main() { o = vec4(normalize(n), 1.0); }\n";
+  EXPECT_EQ(EntryChain(shader, {3, 6}), 23);
+}
+
+// smoothstep with constant edges (raylib text/sdf.fs): the rcp is of the
+// edges, folded or off the path; the value goes through sub, mul (sat), mad
+// (3 - 2t), mul, with t * t beside the mad. bary.f (done 1), the sub at 4,
+// then 1 + 3 + 1 + 3 + 1 + 3 + 1: done 17.
+TEST(DependentChains, SmoothstepIsFourStepsAndNotItsEdgesReciprocal) {
+  const std::string shader =
+      "#version 310 es\nprecision highp float;\nlayout(location=0) in float v;\n"
+      "layout(location=0) out vec4 o;\n"
+      "void main() { o = vec4(smoothstep(0.4375, 0.5625, v)); }\n";
+  EXPECT_EQ(EntryChain(shader, {3, 6}), 17);
+}
+
 }  // namespace
 }  // namespace tierlint
