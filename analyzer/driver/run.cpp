@@ -101,13 +101,9 @@ std::string RunFingerprint(const RunOptions& options, const ModelSet& models,
   return j.dump();
 }
 
-// Runs body(0) ... body(count - 1) on up to `jobs` threads (the calling one
-// alone for one job), each index once.
-void ParallelFor(size_t count, size_t jobs, const std::function<void(size_t)>& body) {
-  std::atomic<size_t> next{0};
-  const auto drain = [&] {
-    for (size_t k = next++; k < count; k = next++) body(k);
-  };
+// Runs `drain` on min(jobs, count) threads, or on this one when that is one,
+// and waits for them.
+void RunOnThreads(size_t count, size_t jobs, const std::function<void()>& drain) {
   const size_t threads_wanted = std::max<size_t>(1, std::min(jobs, count));
   if (threads_wanted <= 1) {
     drain();
@@ -116,6 +112,16 @@ void ParallelFor(size_t count, size_t jobs, const std::function<void(size_t)>& b
   std::vector<std::thread> threads;
   for (size_t t = 0; t < threads_wanted; ++t) threads.emplace_back(drain);
   for (std::thread& t : threads) t.join();
+}
+
+// Runs body(0) ... body(count - 1) on up to `jobs` threads (the calling one
+// alone for one job), each index once.
+void ParallelFor(size_t count, size_t jobs, const std::function<void(size_t)>& body) {
+  std::atomic<size_t> next{0};
+  const auto drain = [&] {
+    for (size_t k = next++; k < count; k = next++) body(k);
+  };
+  RunOnThreads(count, jobs, drain);
 }
 
 // ParallelFor over groups of items that share a cost of switching to them:
@@ -157,14 +163,7 @@ void ParallelForGroups(const std::vector<std::vector<size_t>>& groups, size_t jo
       body(item);
     }
   };
-  const size_t threads_wanted = std::max<size_t>(1, std::min(jobs, count));
-  if (threads_wanted <= 1) {
-    drain();
-    return;
-  }
-  std::vector<std::thread> threads;
-  for (size_t t = 0; t < threads_wanted; ++t) threads.emplace_back(drain);
-  for (std::thread& t : threads) t.join();
+  RunOnThreads(count, jobs, drain);
 }
 
 // Each compile worker would build glslang's built-in tables for the languages

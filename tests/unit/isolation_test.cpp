@@ -232,6 +232,13 @@ TEST(IsolatedCompiler, CrashesAndHangsCostOneInput) {
   ScopedFaults faults("crash:crash_me,hang:hang_me");
   auto pool = MakePool(1.0, 1);
   ASSERT_TRUE(pool);
+  // Workers forked with glslang's tables built: a replacement's first compile
+  // then fits the 1 s limit on a loaded machine too (a worker that builds
+  // them itself can take longer than that there, which is not the input's
+  // fault).
+  ASSERT_EQ(pool->WarmUp({BuiltInTablesFor(
+                {"fine.frag", kShader, Stage::kFragment, SourceKind::kGlsl}, {})}),
+            1u);
   CompileOptions options;
   options.isolation = pool.get();
 
