@@ -179,27 +179,22 @@ std::vector<Row> StageRows(const StageModel& stage) {
                   std::string(alu.fused_mad ? "true" : "false") + " / " +
                       (alu.removes_dead_lanes ? "true" : "false"),
                   "", "see the notes"});
-  // The optional issue-slot numbers, listed where the file charges some.
-  if (alu.per_shader_slots.value > 0)
-    rows.push_back(SourcedRow("per_shader_slots", "alu.per_shader_slots", alu.per_shader_slots));
+  // The optional numbers, listed where the file sets them (absent = 0).
+  const auto add_if_set = [&rows](const char* key, const std::string& field, const Sourced& v) {
+    if (v.value > 0) rows.push_back(SourcedRow(key, field, v));
+  };
+  add_if_set("per_shader_slots", "alu.per_shader_slots", alu.per_shader_slots);
   if (alu.dependent_alu_slots.value > 0 || alu.dependent_sync_slots.value > 0) {
     rows.push_back(
         SourcedRow("dependent_alu_slots", "alu.dependent_alu_slots", alu.dependent_alu_slots));
     rows.push_back(
         SourcedRow("dependent_sync_slots", "alu.dependent_sync_slots", alu.dependent_sync_slots));
   }
-  if (alu.indexed_uniform_slots.value > 0)
-    rows.push_back(SourcedRow("indexed_uniform_slots", "alu.indexed_uniform_slots",
-                              alu.indexed_uniform_slots));
-  if (alu.complex_issue_slots.value > 0)
-    rows.push_back(
-        SourcedRow("complex_issue_slots", "alu.complex_issue_slots", alu.complex_issue_slots));
-  if (alu.single_lane_per_cycle.value > 0)
-    rows.push_back(SourcedRow("single_lane_per_cycle", "alu.single_lane_per_cycle",
-                              alu.single_lane_per_cycle));
-  if (stage.texture.alu_slots_per_fetch.value > 0)
-    rows.push_back(SourcedRow("alu_slots_per_fetch", "texture.alu_slots_per_fetch",
-                              stage.texture.alu_slots_per_fetch));
+  add_if_set("indexed_uniform_slots", "alu.indexed_uniform_slots", alu.indexed_uniform_slots);
+  add_if_set("complex_issue_slots", "alu.complex_issue_slots", alu.complex_issue_slots);
+  add_if_set("single_lane_per_cycle", "alu.single_lane_per_cycle", alu.single_lane_per_cycle);
+  add_if_set("alu_slots_per_fetch", "texture.alu_slots_per_fetch",
+             stage.texture.alu_slots_per_fetch);
   const StageModel::Texture& tex = stage.texture;
   rows.push_back(SourcedRow("bilinear", "texture.bilinear_per_cycle", tex.bilinear_per_cycle));
   AddJoined(&rows, "trilinear_cube", "trilinear / cube multiplier", " / ",
@@ -231,11 +226,9 @@ std::vector<Row> StageRows(const StageModel& stage) {
   rows.push_back(SourcedRow("full_occupancy", "registers.full_occupancy", regs.full_occupancy));
   rows.push_back(
       SourcedRow("fp16_per_register", "registers.fp16_per_register", regs.fp16_per_register));
-  if (regs.spill_slots_per_register.value > 0)
-    rows.push_back(SourcedRow("spill_slots_per_register", "registers.spill_slots_per_register",
-                              regs.spill_slots_per_register));
-  if (regs.minimum.value > 0)
-    rows.push_back(SourcedRow("registers_minimum", "registers.minimum", regs.minimum));
+  add_if_set("spill_slots_per_register", "registers.spill_slots_per_register",
+             regs.spill_slots_per_register);
+  add_if_set("registers_minimum", "registers.minimum", regs.minimum);
   return rows;
 }
 

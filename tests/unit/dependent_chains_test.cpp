@@ -10,6 +10,7 @@ namespace tierlint {
 namespace {
 
 using testing::AnalyzeOk;
+using testing::InstructionsPerThread;
 
 double EntryChain(const std::string& source, const ChainDelays& delays) {
   auto input = AnalyzeOk(source);
@@ -42,8 +43,6 @@ TEST(DependentChains, FetchWaitsForItsCoordinateNotItsConsumer) {
 // Eight multiplies as one dependent chain, and twelve independent ops:
 // ir3 (no interlocks) issues the shorter chain in more slots.
 TEST(DependentChains, ADependentChainCostsIr3MoreThanIndependentWork) {
-  auto models = LoadModels();
-  ASSERT_TRUE(models) << models.error();
   const std::string head =
       "#version 310 es\nprecision highp float;\nlayout(location=0) in vec4 v;\n"
       "layout(location=0) out vec4 o;\nvoid main() {\n";
@@ -53,14 +52,10 @@ TEST(DependentChains, ADependentChainCostsIr3MoreThanIndependentWork) {
       head + "  float a = v.x * v.y, b = v.z * v.w, c = v.x * v.z, d = v.y * v.w;\n" +
       "  float e = v.x * v.w, f = v.y * v.z, g = v.x * v.x, h = v.y * v.y;\n" +
       "  o = vec4(a, b, c, d) + vec4(e, f, g, h);\n}\n";
-  auto score = [&](const std::string& source, const char* id) {
-    auto input = AnalyzeOk(source);
-    const GpuModel* model = models->Find(id);
-    EXPECT_NE(model, nullptr);
-    return ScoreOnModel(*input.analysis, *model, models->budget(model->tier)).instructions.total;
-  };
-  EXPECT_GT(score(chain, "adreno-3x0"), score(independent, "adreno-3x0"));
-  EXPECT_GT(score(chain, "adreno-3x0"), 8 * 4);  // eight multiplies, 3 delay slots each
+  EXPECT_GT(InstructionsPerThread(chain, "adreno-3x0"),
+            InstructionsPerThread(independent, "adreno-3x0"));
+  EXPECT_GT(InstructionsPerThread(chain, "adreno-3x0"),
+            8 * 4);  // eight multiplies, 3 delay slots each
 }
 
 // An output written and read back in the block is a register to the
@@ -79,18 +74,12 @@ TEST(DependentChains, StoredOutputReadBackWaitsForItsValue) {
 // chain through the stored outUV read back (shift, and, convert, multiply-add
 // with the delays between) is what the compiler's count is.
 TEST(DependentChains, FullscreenTriangleVertexShaderIsItsChainOnIr3) {
-  auto models = LoadModels();
-  ASSERT_TRUE(models) << models.error();
   const std::string shader =
       "#version 450\nlayout(location = 0) out vec2 outUV;\n"
       "out gl_PerVertex { vec4 gl_Position; };\nvoid main() {\n"
       "  outUV = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);\n"
       "  gl_Position = vec4(outUV * 2.0f - 1.0f, 0.0f, 1.0f);\n}\n";
-  auto input = AnalyzeOk(shader, Stage::kVertex);
-  const GpuModel* model = models->Find("adreno-3x0");
-  ASSERT_NE(model, nullptr);
-  EXPECT_NEAR(ScoreOnModel(*input.analysis, *model, models->budget(model->tier)).instructions.total,
-              18, 0.5);
+  EXPECT_NEAR(InstructionsPerThread(shader, "adreno-3x0", Stage::kVertex), 18, 0.5);
 }
 
 // A built-in that expands into dependent steps is that many links of the

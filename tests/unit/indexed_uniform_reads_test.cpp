@@ -12,6 +12,7 @@ namespace tierlint {
 namespace {
 
 using testing::AnalyzeOk;
+using testing::BuiltInModels;
 
 // A bone read with an attribute index, or with a constant one.
 std::string Skinned(const std::string& index) {
@@ -42,29 +43,15 @@ TEST(IndexedUniformReads, UnrolledLoopIndicesAreConstants) {
   EXPECT_EQ(EntryIndexedComponents(shader), 0);
 }
 
-class Ir3IssueStream : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    auto models = LoadModels();
-    ASSERT_TRUE(models) << models.error();
-    models_ = new ModelSet(std::move(models.value()));
-  }
-  static void TearDownTestSuite() { delete models_; }
-  static double Slots(const std::string& source, const char* id) {
-    auto input = AnalyzeOk(source, Stage::kVertex);
-    const GpuModel* model = models_->Find(id);
-    EXPECT_NE(model, nullptr) << id;
-    return ScoreOnModel(*input.analysis, *model, models_->budget(model->tier)).instructions.total;
-  }
-  static ModelSet* models_;
-};
-ModelSet* Ir3IssueStream::models_ = nullptr;
+double Slots(const std::string& source, const char* id) {
+  return testing::InstructionsPerThread(source, id, Stage::kVertex);
+}
 
 // The same product costs ir3 the indexed moves on top when its matrix is read
 // through a computed index (the index's own conversion is one more op).
-TEST_F(Ir3IssueStream, IndexedBoneCostsItsMovesOnTop) {
+TEST(Ir3IssueStream, IndexedBoneCostsItsMovesOnTop) {
   for (const char* id : {"adreno-3x0", "adreno-4x0"}) {
-    const GpuModel* model = models_->Find(id);
+    const GpuModel* model = BuiltInModels().Find(id);
     ASSERT_NE(model, nullptr);
     const StageModel& vertex = model->vertex;
     ASSERT_GT(vertex.alu.indexed_uniform_slots.value, 0) << id;
@@ -77,11 +64,11 @@ TEST_F(Ir3IssueStream, IndexedBoneCostsItsMovesOnTop) {
 
 // A complex op takes its own slots in ir3's one issue stream: adding an
 // inversesqrt adds its complex_issue_slots (and nothing for a simple op).
-TEST_F(Ir3IssueStream, ComplexOpTakesSlotsInTheStream) {
+TEST(Ir3IssueStream, ComplexOpTakesSlotsInTheStream) {
   const std::string head =
       "#version 100\nattribute vec4 aPosition;\nvoid main() {\n  gl_Position = aPosition";
   for (const char* id : {"adreno-3x0", "adreno-4x0"}) {
-    const GpuModel* model = models_->Find(id);
+    const GpuModel* model = BuiltInModels().Find(id);
     ASSERT_NE(model, nullptr);
     const double slots = model->vertex.alu.complex_issue_slots.value;
     ASSERT_GT(slots, 0) << id;

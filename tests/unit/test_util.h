@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "cost/cost_engine.h"
 #include "driver/inputs.h"
+#include "models/gpu_model.h"
 
 namespace tierlint::testing {
 
@@ -31,6 +33,29 @@ inline AnalyzedInput AnalyzeOk(const std::string& source, Stage stage = Stage::k
 
 inline double ComplexCount(const PathCounts& c, ComplexOp op) {
   return c.alu.Sum().complex[static_cast<size_t>(op)];
+}
+
+// The built-in models, loaded once for the test binary (a load failure fails
+// the test that asked).
+inline const ModelSet& BuiltInModels() {
+  static const ModelSet* models = [] {
+    auto loaded = LoadModels();
+    EXPECT_TRUE(loaded) << (loaded ? "" : loaded.error());
+    return loaded ? new ModelSet(std::move(loaded.value())) : new ModelSet();
+  }();
+  return *models;
+}
+
+// The instructions one thread issues (gpus[].instructions.total) for a shader
+// on a built-in model.
+inline double InstructionsPerThread(const std::string& source, const std::string& model_id,
+                                    Stage stage = Stage::kFragment) {
+  const AnalyzedInput input = AnalyzeOk(source, stage);
+  const GpuModel* model = BuiltInModels().Find(model_id);
+  EXPECT_NE(model, nullptr) << model_id;
+  if (!model || !input.analysis) return 0;
+  return ScoreOnModel(*input.analysis, *model, BuiltInModels().budget(model->tier))
+      .instructions.total;
 }
 
 inline std::string SourceDir() { return TIERLINT_SOURCE_DIR; }
